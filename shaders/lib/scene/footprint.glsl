@@ -1,0 +1,31 @@
+// sceneFootprint: the world-space pixel footprint (dpdx, dpdy) at the hit, by the method chosen in
+// u_derivatives:
+//   hardware  dFdx/dFdy of the hit position: wrong wherever a 2x2 quad straddles a silhouette
+//   quad      the seed's neighbour rays rd + dFdx(rd), intersected with the tangent plane
+//   analytic  neighbour rays from the camera for pixel (x+1, y) and (x, y+1), tangent plane
+// Source: Inigo Quilez, https://iquilezles.org/articles/filteringrm
+//   Footprint sceneFootprint(SceneHit h, vec2 fragCoord)
+// Call it for EVERY pixel, before any branch: the screen-space derivatives need uniform control flow.
+#ifndef SCENE_FOOTPRINT
+#define SCENE_FOOTPRINT
+#include "trace.glsl"
+#include "../ray/tangent-footprint.glsl"
+
+struct Footprint { vec3 dpdx, dpdy; };
+
+Footprint sceneFootprint(SceneHit h, vec2 fragCoord) {
+    vec3 hwx = dFdx(h.pos), hwy = dFdy(h.pos);
+    vec3 rox = h.ro + dFdx(h.ro), rdx = h.rd + dFdx(h.rd);
+    vec3 roy = h.ro + dFdy(h.ro), rdy = h.rd + dFdy(h.rd);
+    Footprint f;
+    if (u_derivatives == DERIVATIVES_HARDWARE) { f.dpdx = hwx; f.dpdy = hwy; return f; }
+    if (u_derivatives == DERIVATIVES_ANALYTIC) {
+        sceneCamera(fragCoord + vec2(1.0, 0.0), rox, rdx);
+        sceneCamera(fragCoord + vec2(0.0, 1.0), roy, rdy);
+    }
+    f.dpdx = rayTangentFootprint(h.pos, h.nor, rox, rdx);
+    f.dpdy = rayTangentFootprint(h.pos, h.nor, roy, rdy);
+    return f;
+}
+
+#endif

@@ -1,0 +1,255 @@
+// The running lab: current technique, parameter values, clock, size; one frame per
+// requestAnimationFrame that never throws. Touches WebGL only through gl/ and app/programs,
+// app/channels.
+import type { GL } from '../gl/context';
+import { Drawer, type ChannelBinding, type DrawCall, readRgba } from '../gl/draw';
+import { type Filter, SamplerCache } from '../gl/textures';
+import { type ParamValues, carryOver, coerce, isUniform, uniformName, uniformValue } from '../params';
+import type { SourceError } from '../shaders/includes';
+import { SHADERS_EVENT, shippedSources } from '../shaders/sources';
+import { DEFAULT_TECHNIQUE, TECHNIQUES, type Technique, findTechnique } from '../techniques';
+import { CHANNELS, Channels } from './channels';
+import { Clock } from './clock';
+import { Mouse, type OrbitDelta } from './mouse';
+import { Programs } from './programs';
+import type { Size } from './url-state';
+
+export interface AppEvents {
+  /** The technique changed (the parameter set is new): rebuild controls. */
+  technique?: () => void;
+  /** Errors or warnings changed. */
+  messages?: () => void;
+  /** Any state a URL carries changed. */
+  state?: () => void;
+}
+
+export class App {
+  tech: Technique;
+  params: ParamValues;
+  readonly clock = new Clock();
+  size: Size | undefined;
+  gui = true;
+  warnings: string[] = [];
+  appErrors: SourceError[] = [];
+  sources: ReadonlyMap<string, string> = shippedSources;
+  readonly programs: Programs;
+  readonly channels: Channels;
+  readonly events: AppEvents = {};
+  /** Milliseconds of JS work in the last frames' callbacks, excluding the draw submission. */
+  readonly cpuMs: number[] = [];
+  private readonly drawer: Drawer;
+  private readonly samplers: SamplerCache;
+  private readonly mouse: Mouse;
+  private dirty = true;
+  private afterFrame: (() => void)[] = [];
+  private firstFrame: (() => void) | undefined;
+  readonly ready: Promise<void>;
+
+  constructor(
+    private readonly gl: GL,
+    readonly canvas: HTMLCanvasElement,
+  ) {
+    this.tech = findTechnique(DEFAULT_TECHNIQUE) ?? (TECHNIQUES[0] as Technique);
+    this.params = carryOver(this.tech.params, {});
+    this.programs = new Programs(gl);
+    this.channels = new Channels(gl, (m) => this.warn(m));
+    this.drawer = new Drawer(gl);
+    this.samplers = new SamplerCache(gl);
+    this.mouse = new Mouse(canvas, (d) => this.orbit(d));
+    this.ready = new Promise((resolve) => (this.firstFrame = resolve));
+    window.addEventListener(SHADERS_EVENT, (e) => this.reloadSources((e as CustomEvent<ReadonlyMap<string, string>>).detail));
+  }
+
+  start(): void {
+    this.rebuild();
+    const loop = (now: number): void => {
+      this.frame(now);
+      requestAnimationFrame(loop);
+    };
+    requestAnimationFrame(loop);
+  }
+
+  /** Everything the frame needs to redraw; the next frame draws even with time paused. */
+  invalidate(): void {
+    this.dirty = true;
+  }
+
+  /** Resolves after the next frame that shows the current state has been drawn. */
+  nextFrame(): Promise<void> {
+    this.invalidate();
+    return new Promise((resolve) => this.afterFrame.push(resolve));
+  }
+
+  setTechnique(slug: string): boolean {
+    const t = findTechnique(slug);
+    if (!t) {
+      this.warn(`technique: "${slug}" does not exist; keeping "${this.tech.slug}"`);
+      return false;
+    }
+    if (t !== this.tech) {
+      this.tech = t;
+      this.params = carryOver(t.params, this.params);
+      this.rebuild();
+      this.events.technique?.();
+    }
+    return true;
+  }
+
+  /** Validated parameter update from any source; unknown names and bad values warn. */
+  setParams(values: Record<string, unknown>): void {
+    for (const [name, raw] of Object.entries(values)) {
+      const p = this.tech.params.find((x) => x.name === name);
+      if (!p) {
+        this.warn(`"${name}" is not a parameter of ${this.tech.slug}; ignored`);
+        continue;
+      }
+      const c = coerce(p, raw);
+      if (c.warning) this.warn(c.warning);
+      this.params[name] = c.value;
+    }
+    this.changed();
+  }
+
+  /** A state change that a URL carries (GUI edits call this after writing params directly). */
+  changed(): void {
+    this.invalidate();
+    this.events.state?.();
+  }
+
+  warn(message: string): void {
+    this.warnings = [...this.warnings.filter((w) => w !== message), message].slice(-8);
+    this.events.messages?.();
+  }
+
+  errors(): SourceError[] {
+    return [...this.programs.errors, ...this.appErrors];
+  }
+
+  private reloadSources(next: ReadonlyMap<string, string>): void {
+    this.sources = next;
+    this.rebuild();
+  }
+
+  rebuild(): void {
+    this.programs.build(this.tech, this.sources);
+    this.invalidate();
+    this.events.messages?.();
+  }
+
+  private orbit(d: OrbitDelta): void {
+    const p = this.params;
+    const v: Record<string, number> = {};
+    if (d.yaw !== undefined && typeof p.yaw === 'number') v.yaw = ((((p.yaw + d.yaw + 180) % 360) + 360) % 360) - 180;
+    if (d.pitch !== undefined && typeof p.pitch === 'number') v.pitch = Math.min(89, Math.max(2, p.pitch + d.pitch));
+    if (d.zoom !== undefined && typeof p.dist === 'number') v.dist = Math.min(60, Math.max(1.5, p.dist * d.zoom));
+    if (Object.keys(v).length > 0) this.setParams(v);
+  }
+
+  /** Drawing-buffer size: fixed by size=WxH, else the canvas's CSS box x devicePixelRatio x res. */
+  private resize(): void {
+    const c = this.canvas;
+    let w: number;
+    let h: number;
+    if (this.size) {
+      ({ width: w, height: h } = this.size);
+    } else {
+      const s = (typeof this.params.res === 'number' ? this.params.res : 1) * (window.devicePixelRatio || 1);
+      w = Math.max(1, Math.round(c.clientWidth * s));
+      h = Math.max(1, Math.round(c.clientHeight * s));
+    }
+    if (c.width !== w || c.height !== h) {
+      c.width = w;
+      c.height = h;
+      this.dirty = true;
+    }
+  }
+
+  /** The draw call for the current state; `overrides` replace uniforms (probes, metrics). */
+  drawCall(overrides: Record<string, unknown> = {}): DrawCall | undefined {
+    const prog = this.programs.current;
+    if (!prog) return undefined;
+    const uniforms: Record<string, unknown> = {
+      iResolution: [this.canvas.width, this.canvas.height, 1],
+      iTime: this.clock.time,
+      iTimeDelta: this.clock.delta,
+      iFrameRate: this.clock.fps,
+      iFrame: this.clock.frame,
+      iMouse: this.mouse.uniform(),
+      iDate: dateUniform(new Date()),
+      iSampleRate: 44100,
+      iChannelTime: [this.clock.time, this.clock.time, this.clock.time, this.clock.time],
+      u_probe: 0,
+    };
+    for (const p of this.tech.params) {
+      if (isUniform(p)) uniforms[uniformName(p)] = uniformValue(p, this.params[p.name] ?? p.default);
+    }
+    const res: number[] = [];
+    const channels: (ChannelBinding | undefined)[] = [];
+    const sampler = this.samplers.get(String(this.params.filter ?? 'mipmap') as Filter, Number(this.params.aniso ?? 1));
+    for (let i = 0; i < CHANNELS; i++) {
+      let tex = this.channels.resolve(i, this.params[`ch${i}`] as string | undefined);
+      res.push(tex?.width ?? 0, tex?.height ?? 0, 1);
+      if (tex && this.params.view === 'mip') tex = this.channels.mipStandIn(tex);
+      channels.push(tex ? { texture: tex.texture, sampler } : undefined);
+    }
+    uniforms.iChannelResolution = res;
+    return { info: prog.info, uniforms: { ...uniforms, ...overrides }, channels, width: this.canvas.width, height: this.canvas.height };
+  }
+
+  /** Render the current state offscreen with uniform overrides and return its pixels (bottom-up). */
+  renderOffscreen(overrides: Record<string, unknown>): Uint8Array | undefined {
+    const call = this.drawCall(overrides);
+    return call ? this.drawer.drawAndRead(call) : undefined;
+  }
+
+  /** The canvas's current pixels (bottom-up rows). */
+  readCanvas(): Uint8Array {
+    this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, null);
+    return readRgba(this.gl, this.canvas.width, this.canvas.height);
+  }
+
+  private frame(now: number): void {
+    const t0 = performance.now();
+    let drawMs = 0;
+    try {
+      this.clock.tick(now);
+      this.resize();
+      if (!this.dirty && this.clock.paused) return;
+      const call = this.drawCall();
+      if (!call) return;
+      const waiting = this.channels.pending(); // after drawCall(), which starts any new loads
+      const d0 = performance.now();
+      this.drawer.draw(call);
+      drawMs = performance.now() - d0;
+      this.dirty = false;
+      if (waiting) {
+        // promises wait for the textures; their arrival redraws
+        void this.channels.settled().then(() => this.invalidate());
+        return;
+      }
+      this.settleFrame();
+    } catch (e) {
+      this.appErrors = [{ file: '<app>', line: 0, message: `frame failed: ${(e as Error).message}` }];
+      this.events.messages?.();
+    } finally {
+      this.cpuMs.push(performance.now() - t0 - drawMs);
+      if (this.cpuMs.length > 240) this.cpuMs.shift();
+    }
+  }
+
+  private settleFrame(): void {
+    if (this.firstFrame && this.programs.current) {
+      this.firstFrame();
+      this.firstFrame = undefined;
+    }
+    const done = this.afterFrame;
+    this.afterFrame = [];
+    for (const f of done) f();
+  }
+}
+
+/** Shadertoy's iDate: (year, month 0-11, day 1-31, seconds since midnight). */
+export function dateUniform(d: Date): [number, number, number, number] {
+  const secs = d.getHours() * 3600 + d.getMinutes() * 60 + d.getSeconds() + d.getMilliseconds() / 1000;
+  return [d.getFullYear(), d.getMonth(), d.getDate(), secs];
+}

@@ -1,0 +1,93 @@
+// window.lab: the automation API the tests and power users drive from the console.
+import type { ParamValues, Param } from '../params';
+import type { SourceError } from '../shaders/includes';
+import { TECHNIQUES } from '../techniques';
+import type { App } from './app';
+import type { Size } from './url-state';
+
+export interface LabState {
+  technique: string;
+  params: ParamValues;
+  time: number;
+  paused: boolean;
+  size: Size | { width: number; height: number };
+}
+
+export interface LabSet {
+  technique?: string;
+  params?: Record<string, unknown>;
+  time?: number;
+  paused?: boolean;
+}
+
+export interface FetchStats {
+  mean: number;
+  max: number;
+  /** Number of textured (non-sky) pixels the statistics cover. */
+  pixels: number;
+}
+
+export interface Lab {
+  ready: Promise<void>;
+  techniques(): { slug: string; title: string; fetches: number; params: readonly Param[] }[];
+  state(): LabState;
+  set(s: LabSet): Promise<LabState>;
+  errors(): SourceError[];
+  warnings(): string[];
+  fetches(): FetchStats;
+  /** The canvas's pixels, rows bottom-up (GL order). */
+  pixels(): { width: number; height: number; data: Uint8Array };
+  renderer(): string;
+  /** Successful program swaps so far (hot reload and technique switches). */
+  programVersion(): number;
+}
+
+export function createLab(app: App, renderer: string): Lab {
+  const state = (): LabState => ({
+    technique: app.tech.slug,
+    params: { ...app.params },
+    time: app.clock.time,
+    paused: app.clock.paused,
+    size: app.size ?? { width: app.canvas.width, height: app.canvas.height },
+  });
+  return {
+    ready: app.ready,
+    techniques: () => TECHNIQUES.map((t) => ({ slug: t.slug, title: t.title, fetches: t.fetches, params: t.params })),
+    state,
+    async set(s: LabSet): Promise<LabState> {
+      if (s.technique !== undefined) app.setTechnique(String(s.technique));
+      if (s.params) app.setParams(s.params);
+      if (s.time !== undefined) {
+        const t = Number(s.time);
+        if (Number.isFinite(t) && t >= 0) app.clock.seek(t);
+        else app.warn(`time: "${String(s.time)}" is not a time in seconds; unchanged`);
+      }
+      if (s.paused === true) app.clock.pause();
+      if (s.paused === false) app.clock.resume();
+      app.changed();
+      await app.nextFrame();
+      return state();
+    },
+    errors: () => app.errors(),
+    warnings: () => [...app.warnings],
+    fetches(): FetchStats {
+      const px = app.renderOffscreen({ u_probe: 1 });
+      let sum = 0;
+      let max = 0;
+      let n = 0;
+      if (px) {
+        for (let i = 0; i < px.length; i += 4) {
+          if ((px[i + 1] ?? 0) < 128) continue; // sky: not textured
+          const c = px[i] ?? 0;
+          sum += c;
+          max = Math.max(max, c);
+          n++;
+        }
+      }
+      return { mean: n ? sum / n : 0, max, pixels: n };
+    },
+    pixels: () => ({ width: app.canvas.width, height: app.canvas.height, data: app.readCanvas() }),
+    renderer: () => renderer,
+    programVersion: () => app.programs.version,
+  };
+}

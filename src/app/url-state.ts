@@ -1,0 +1,95 @@
+// URL state: ?technique=<slug>&t=<seconds>&<param>=<value>&gui=0&size=<W>x<H>
+// Parsing never throws: unknown or invalid values fall back to defaults and say so in `warnings`.
+import { type ParamValues, coerce, defaults } from '../params';
+import type { Technique } from '../techniques';
+
+export interface Size {
+  width: number;
+  height: number;
+}
+
+export interface UrlState {
+  technique: string;
+  params: ParamValues;
+  /** Fixed time: time is frozen at this value. */
+  time?: number;
+  gui: boolean;
+  size?: Size;
+}
+
+export interface ParsedUrl {
+  state: UrlState;
+  warnings: string[];
+}
+
+const RESERVED = new Set(['technique', 't', 'gui', 'size']);
+export const MAX_SIZE = 4096;
+const clip = (s: string): string => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
+
+export function parseSize(raw: string): Size | undefined {
+  const m = /^(\d{1,5})x(\d{1,5})$/.exec(raw.trim());
+  if (!m) return undefined;
+  const width = Number(m[1]);
+  const height = Number(m[2]);
+  if (width < 1 || height < 1 || width > MAX_SIZE || height > MAX_SIZE) return undefined;
+  return { width, height };
+}
+
+export function parseUrl(search: string, registry: readonly Technique[], fallback: string): ParsedUrl {
+  const warnings: string[] = [];
+  const q = new URLSearchParams(search);
+  let slug = q.get('technique') ?? fallback;
+  let tech = registry.find((t) => t.slug === slug);
+  if (!tech) {
+    warnings.push(`technique: "${clip(slug)}" does not exist; showing "${fallback}"`);
+    slug = fallback;
+    tech = registry.find((t) => t.slug === fallback);
+  }
+  const params: ParamValues = tech ? defaults(tech.params) : {};
+  const state: UrlState = { technique: slug, params, gui: true };
+
+  const t = q.get('t');
+  if (t !== null) {
+    const n = Number(t);
+    if (t.trim() !== '' && Number.isFinite(n) && n >= 0 && n < 1e7) state.time = n;
+    else warnings.push(`t: "${clip(t)}" is not a time in seconds; time runs from 0`);
+  }
+  const gui = q.get('gui');
+  if (gui !== null) {
+    if (gui === '0' || gui === '1') state.gui = gui === '1';
+    else warnings.push(`gui: "${clip(gui)}" must be 0 or 1`);
+  }
+  const size = q.get('size');
+  if (size !== null) {
+    const s = parseSize(size);
+    if (s) state.size = s;
+    else warnings.push(`size: "${clip(size)}" is not WxH (1..${MAX_SIZE}); the canvas fills the window`);
+  }
+
+  for (const [key, value] of q) {
+    if (RESERVED.has(key)) continue;
+    const p = tech?.params.find((x) => x.name === key);
+    if (!p) {
+      warnings.push(`"${clip(key)}" is not a parameter of ${slug}; ignored`);
+      continue;
+    }
+    const c = coerce(p, value);
+    params[key] = c.value;
+    if (c.warning) warnings.push(c.warning);
+  }
+  return { state, warnings };
+}
+
+/** The shareable query string for a state; parameters at their default are left out. */
+export function serializeUrl(state: UrlState, tech: Technique | undefined): string {
+  const q = new URLSearchParams();
+  q.set('technique', state.technique);
+  if (state.time !== undefined) q.set('t', String(Number(state.time.toFixed(4))));
+  for (const p of tech?.params ?? []) {
+    const v = state.params[p.name];
+    if (v !== undefined && v !== p.default) q.set(p.name, String(v));
+  }
+  if (!state.gui) q.set('gui', '0');
+  if (state.size) q.set('size', `${state.size.width}x${state.size.height}`);
+  return `?${q.toString()}`;
+}

@@ -1,0 +1,67 @@
+// Drawing the full-screen triangle with a program, its uniforms and channel textures; reading
+// pixels back (for probes and metrics) from the canvas or from an offscreen target.
+import * as twgl from 'twgl.js';
+import type { GL } from './context';
+
+export interface ChannelBinding {
+  texture: WebGLTexture;
+  sampler: WebGLSampler;
+}
+
+export interface DrawCall {
+  info: twgl.ProgramInfo;
+  uniforms: Record<string, unknown>;
+  channels: readonly (ChannelBinding | undefined)[];
+  width: number;
+  height: number;
+}
+
+export class Drawer {
+  private readonly vao: WebGLVertexArrayObject;
+  constructor(private readonly gl: GL) {
+    // attribute-less full-screen triangle (the vertex shader uses gl_VertexID)
+    this.vao = gl.createVertexArray();
+  }
+
+  draw(call: DrawCall, target: WebGLFramebuffer | null = null): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+    gl.viewport(0, 0, call.width, call.height);
+    gl.useProgram(call.info.program);
+    call.channels.forEach((c, unit) => {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      gl.bindTexture(gl.TEXTURE_2D, c?.texture ?? null);
+      gl.bindSampler(unit, c?.sampler ?? null);
+    });
+    // sampler uniforms point at fixed units; twgl's setters would bind textures themselves
+    for (let unit = 0; unit < 4; unit++) {
+      const loc = gl.getUniformLocation(call.info.program, `iChannel${unit}`);
+      if (loc) gl.uniform1i(loc, unit);
+    }
+    twgl.setUniforms(call.info, call.uniforms);
+    gl.bindVertexArray(this.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
+  }
+
+  /** Render offscreen into an RGBA8 target of the same size and read it back. */
+  drawAndRead(call: DrawCall): Uint8Array {
+    const gl = this.gl;
+    const fbi = twgl.createFramebufferInfo(gl, [{ internalFormat: gl.RGBA8, format: gl.RGBA, type: gl.UNSIGNED_BYTE, min: gl.NEAREST, wrap: gl.CLAMP_TO_EDGE }], call.width, call.height);
+    try {
+      this.draw(call, fbi.framebuffer);
+      return readRgba(gl, call.width, call.height);
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      for (const a of fbi.attachments) if (a instanceof WebGLTexture) gl.deleteTexture(a);
+      gl.deleteFramebuffer(fbi.framebuffer);
+    }
+  }
+}
+
+/** Read the bound framebuffer, rows bottom-up as GL stores them. */
+export function readRgba(gl: GL, width: number, height: number): Uint8Array {
+  const px = new Uint8Array(width * height * 4);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  return px;
+}

@@ -1,0 +1,12 @@
+// The status line over the canvas: time, frame rate, render size, technique.
+import type { App } from '../app/app';
+
+export function startHud(el: HTMLElement, app: App): void {
+  const update = (): void => {
+    const c = app.clock;
+    const state = c.paused ? 'paused' : 'running';
+    el.textContent = `${state} · t=${c.time.toFixed(2)}s · ${c.fps.toFixed(0)} fps · ${app.canvas.width}×${app.canvas.height} · ${app.tech.slug}`;
+  };
+  update();
+  window.setInterval(update, 250);
+}

@@ -1,0 +1,46 @@
+// The legend of the debug views: mip levels and their colours, the fetch heatmap scale, the
+// blend-weight colours. Built from the same tables the GL code and the shaders use.
+import { HEAT_MAX, HEAT_STOPS } from '../shaders/prelude';
+import { mipColor, mipLevelCount, mipLevelSize } from '../mip-levels';
+
+const css = (c: readonly number[], scale = 1): string =>
+  `rgb(${c.map((v) => Math.round(v * scale)).join(',')})`;
+
+function swatch(color: string, label: string): HTMLElement {
+  const row = document.createElement('div');
+  row.className = 'swatch';
+  const box = document.createElement('span');
+  box.style.background = color;
+  row.append(box, document.createTextNode(label));
+  return row;
+}
+
+export function showLegend(el: HTMLElement, view: string, texture: { width: number; height: number } | undefined): void {
+  el.replaceChildren();
+  const title = document.createElement('div');
+  title.className = 'head';
+  if (view === 'mip' && texture) {
+    title.textContent = 'mip level chosen';
+    el.append(title);
+    const n = Math.min(mipLevelCount(texture.width, texture.height), 12);
+    for (let l = 0; l < n; l++) {
+      const [w, h] = mipLevelSize(texture.width, texture.height, l);
+      el.append(swatch(css(mipColor(l)), `${l}: ${w}×${h}`));
+    }
+  } else if (view === 'fetches') {
+    title.textContent = 'texture fetches / pixel';
+    el.append(title);
+    for (let n = 0; n <= HEAT_MAX; n += 2) {
+      const s = (n / HEAT_MAX) * (HEAT_STOPS.length - 1);
+      const i = Math.min(Math.floor(s), HEAT_STOPS.length - 2);
+      const a = HEAT_STOPS[i] ?? [0, 0, 0];
+      const b = HEAT_STOPS[i + 1] ?? a;
+      const f = s - i;
+      el.append(swatch(css(a.map((v, j) => v + ((b[j] ?? v) - v) * f), 255), String(n)));
+    }
+  } else if (view === 'weights') {
+    title.textContent = 'projection weight';
+    el.append(title, swatch('rgb(255,0,0)', 'x plane (yz)'), swatch('rgb(0,255,0)', 'y plane (zx)'), swatch('rgb(0,0,255)', 'z plane (xy)'));
+  }
+  el.hidden = el.childElementCount === 0;
+}

@@ -1,0 +1,93 @@
+// The lil-gui panel, built from the registry's parameter schema. The only module that imports
+// lil-gui. Controls write straight into app.params (already validated by their ranges) and then
+// tell the app; programmatic changes show through .listen().
+import GUI from 'lil-gui';
+import type { App } from '../app/app';
+import { CHANNELS } from '../app/channels';
+import type { Param, ParamGroup } from '../params';
+import { TECHNIQUES } from '../techniques';
+
+const FOLDERS: readonly [ParamGroup | undefined, string][] = [
+  [undefined, 'Technique'],
+  ['view', 'View'],
+  ['camera', 'Camera'],
+  ['texture', 'Texture'],
+];
+
+export interface Panel {
+  gui: GUI;
+  rebuild(): void;
+}
+
+/** `pickFile(channel)` opens the file picker for a channel (the page owns the input element). */
+export function createPanel(app: App, pickFile: (channel: number) => void): Panel {
+  const gui = new GUI({ title: 'Texture Lab' });
+  const pick = { technique: app.tech.slug };
+  const options = Object.fromEntries(TECHNIQUES.map((t) => [t.title, t.slug]));
+  gui
+    .add(pick, 'technique', options)
+    .name('technique')
+    .onChange((slug: string) => app.setTechnique(slug))
+    .listen();
+
+  const time = gui.addFolder('Time');
+  const clock = app.clock;
+  const timeView = {
+    get time(): number {
+      return clock.time;
+    },
+    set time(v: number) {
+      clock.seek(v);
+      app.changed();
+    },
+    playPause: (): void => {
+      if (clock.paused) clock.resume();
+      else clock.pause();
+      app.changed();
+    },
+    restart: (): void => {
+      clock.restart();
+      app.changed();
+    },
+    step: (): void => {
+      clock.step();
+      app.changed();
+    },
+  };
+  time.add(timeView, 'time', 0, 120, 0.01).name('iTime (s)').listen();
+  time.add(timeView, 'playPause').name('pause / resume (space)');
+  time.add(timeView, 'step').name('step 1/60 s (→)');
+  time.add(timeView, 'restart').name('restart');
+
+  let folders: GUI[] = [];
+  const addParam = (folder: GUI, p: Param): void => {
+    const c =
+      p.kind === 'float'
+        ? folder.add(app.params, p.name, p.min, p.max, p.step)
+        : folder.add(app.params, p.name, [...p.options]);
+    c.name(p.label).onChange(() => app.changed()).listen();
+    if (p.help) c.domElement.title = p.help;
+  };
+
+  const rebuild = (): void => {
+    for (const f of folders) f.destroy();
+    folders = [];
+    pick.technique = app.tech.slug;
+    for (const [group, title] of FOLDERS) {
+      const ps = app.tech.params.filter((p) => p.group === group);
+      if (ps.length === 0) continue;
+      const f = gui.addFolder(group === undefined ? `${title}: ${app.tech.title}` : title);
+      for (const p of ps) addParam(f, p);
+      if (group === 'texture') {
+        for (let i = 0; i < CHANNELS; i++) {
+          if (!ps.some((p) => p.name === `ch${i}`)) continue;
+          f.add({ load: () => pickFile(i) }, 'load').name(`iChannel${i}: load image…`);
+        }
+      }
+      folders.push(f);
+    }
+  };
+  rebuild();
+  if (!app.gui) gui.hide();
+  return { gui, rebuild };
+}

@@ -1,0 +1,102 @@
+// Parameters every technique shares: camera, texture scale, derivative method, view, sampler.
+// Declared once here; techniques pick the ones they use (see techniques.ts).
+import type { ChoiceParam, FloatParam } from './params';
+
+/** Every debug view any technique has; the order fixes the VIEW_* codes in GLSL. */
+export const VIEW_DOMAIN = ['shaded', 'mip', 'fetches', 'weights', 'cells', 'index'] as const;
+export type ViewName = (typeof VIEW_DOMAIN)[number];
+
+export const viewParam = (options: readonly ViewName[]): ChoiceParam => ({
+  kind: 'choice',
+  group: 'view', name: 'view',
+  label: 'view',
+  options,
+  domain: VIEW_DOMAIN,
+  default: 'shaded',
+  help: 'shaded image, or a debug view of mip level, fetch count, blend weights…',
+});
+
+export const camera: ChoiceParam = {
+  kind: 'choice',
+  group: 'camera', name: 'camera',
+  label: 'camera',
+  options: ['orbit', 'top'],
+  domain: ['orbit', 'top', 'seam'],
+  default: 'orbit',
+  help: 'orbit: drag to rotate, wheel to zoom; top: orthographic view straight down on the ground',
+};
+
+export const yaw: FloatParam = { kind: 'float', group: 'camera', name: 'yaw', label: 'yaw°', min: -180, max: 180, step: 0.5, default: 35 };
+export const pitch: FloatParam = { kind: 'float', group: 'camera', name: 'pitch', label: 'pitch°', min: 2, max: 89, step: 0.5, default: 16 };
+export const dist: FloatParam = { kind: 'float', group: 'camera', name: 'dist', label: 'distance', min: 1.5, max: 60, step: 0.05, default: 7.5 };
+
+export const scale: FloatParam = {
+  kind: 'float',
+  group: 'texture', name: 'scale',
+  label: 'texture scale',
+  min: 0.05,
+  max: 4,
+  step: 0.01,
+  default: 0.5,
+  help: 'texture repeats per world unit',
+};
+
+export const derivatives: ChoiceParam = {
+  kind: 'choice',
+  group: 'view', name: 'derivatives',
+  label: 'derivatives',
+  options: ['hardware', 'quad', 'analytic'],
+  default: 'analytic',
+  help: 'how the pixel footprint for mip selection is found: dFdx(pos), rd+dFdx(rd), or analytic ray differentials',
+};
+
+/** Sampler settings: app-side, not uniforms. */
+export const filter: ChoiceParam = {
+  kind: 'choice',
+  group: 'texture', name: 'filter',
+  label: 'filter',
+  options: ['nearest', 'linear', 'mipmap'],
+  default: 'mipmap',
+  uniform: false,
+};
+
+export const aniso: FloatParam = {
+  kind: 'float',
+  group: 'texture', name: 'aniso',
+  label: 'anisotropy',
+  min: 1,
+  max: 16,
+  step: 1,
+  default: 8,
+  uniform: false,
+  help: 'maximum anisotropy (clamped to what the GPU supports)',
+};
+
+/** Texture names under public/textures (without .png). */
+export const TEXTURES = ['stones', 'uv-checker', 'noise'] as const;
+export type TextureName = (typeof TEXTURES)[number];
+
+export const channelParam = (channel: number, def: TextureName): ChoiceParam => ({
+  kind: 'choice',
+  group: 'texture',
+  name: `ch${channel}`,
+  label: `iChannel${channel}`,
+  options: TEXTURES,
+  default: def,
+  uniform: false,
+});
+
+export const res: FloatParam = {
+  kind: 'float',
+  group: 'view', name: 'res',
+  label: 'resolution scale',
+  min: 0.25,
+  max: 2,
+  step: 0.05,
+  default: 1,
+  uniform: false,
+  help: 'render resolution relative to the canvas size in device pixels (ignored with size=WxH)',
+};
+
+export const sceneParams = [camera, yaw, pitch, dist, scale, derivatives] as const;
+export const samplerParams = [filter, aniso, res] as const;

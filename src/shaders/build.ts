@@ -1,0 +1,21 @@
+// Assemble a technique's fragment shader: prelude (source string 0), the technique file with its
+// includes inlined (strings 1..N), then Shadertoy's main(). Pure string code.
+import type { Param } from '../params';
+import { type SourceError, type SourceLookup, resolveIncludes } from './includes';
+import { MAIN, buildPrelude } from './prelude';
+
+export const PRELUDE_FILE = '<prelude>';
+
+export interface FragmentSource {
+  code: string;
+  /** files[i] is source string i, as compile logs number them. */
+  files: string[];
+  /** Errors found before compiling (missing include, cycle). */
+  errors: SourceError[];
+}
+
+export function buildFragment(entry: string, lookup: SourceLookup, params: readonly Param[]): FragmentSource {
+  const r = resolveIncludes(entry, lookup, 1);
+  const code = [buildPrelude(params), r.code, `#line 1 0`, MAIN].join('\n');
+  return { code, files: [PRELUDE_FILE, ...r.files], errors: r.errors };
+}

@@ -1,0 +1,81 @@
+// The app-owned prelude (Shadertoy's header plus the technique's parameter uniforms and choice
+// defines) and the main() that calls mainImage. Pure string code.
+import { type Param, choiceCode, choiceDefine, domainOf, isUniform, uniformName } from '../params';
+
+/** Shadertoy's own header, exactly as the site puts it before the user's code. */
+export const SHADERTOY_HEADER = `#version 300 es
+precision highp float; precision highp int; precision mediump sampler3D;
+#define HW_PERFORMANCE 1
+uniform vec3  iResolution;
+uniform float iTime;
+uniform float iTimeDelta;
+uniform float iFrameRate;
+uniform int   iFrame;
+uniform float iChannelTime[4];
+uniform vec3  iChannelResolution[4];
+uniform vec4  iMouse;
+uniform vec4  iDate;
+uniform float iSampleRate;
+uniform sampler2D iChannel0;
+uniform sampler2D iChannel1;
+uniform sampler2D iChannel2;
+uniform sampler2D iChannel3;`;
+
+/** Colour stops of the fetch heatmap: the shader's ramp and the page's legend share them. */
+export const HEAT_STOPS: readonly (readonly [number, number, number])[] = [
+  [0.05, 0.05, 0.3],
+  [0.1, 0.45, 0.95],
+  [0.1, 0.85, 0.35],
+  [0.98, 0.85, 0.1],
+  [0.95, 0.15, 0.1],
+];
+/** Fetch count at the hot end of the heatmap. */
+export const HEAT_MAX = 16;
+
+const vec3 = (c: readonly number[]): string => `vec3(${c.map((v) => v.toFixed(3)).join(', ')})`;
+
+/** Lines that declare the technique's parameters: defines for every choice option, then uniforms. */
+export function paramDeclarations(params: readonly Param[]): string[] {
+  const lines: string[] = [];
+  for (const p of params) {
+    if (!isUniform(p)) continue;
+    if (p.kind === 'choice') {
+      for (const o of domainOf(p)) lines.push(`#define ${choiceDefine(p, o)} ${choiceCode(p, o)}`);
+      lines.push(`uniform int ${uniformName(p)};`);
+    } else {
+      lines.push(`uniform float ${uniformName(p)};`);
+    }
+  }
+  return lines;
+}
+
+/** The app's own additions: debug read-out switch and the heatmap table. */
+export function appDeclarations(): string[] {
+  return [
+    'uniform int u_probe; // 0 = normal image, 1 = exact fetch-count read-out for lab.fetches()',
+    `#define HEAT_MAX ${HEAT_MAX.toFixed(1)}`,
+    `const vec3 HEAT_STOPS[${HEAT_STOPS.length}] = vec3[${HEAT_STOPS.length}](${HEAT_STOPS.map(vec3).join(', ')});`,
+  ];
+}
+
+export function buildPrelude(params: readonly Param[]): string {
+  return [SHADERTOY_HEADER, ...appDeclarations(), ...paramDeclarations(params), ''].join('\n');
+}
+
+/** Shadertoy's Image-pass main(): alpha forced to 1. */
+export const MAIN = `
+out vec4 shadertoy_out_color;
+void main() {
+    vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
+    mainImage(color, gl_FragCoord.xy);
+    shadertoy_out_color = vec4(color.rgb, 1.0);
+}
+`;
+
+/** Full-screen triangle without attributes. */
+export const VERTEX_SHADER = `#version 300 es
+void main() {
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+`;
