@@ -111,6 +111,7 @@ function main(): void {
   });
 
   startHud(byId('hud'), app);
+  byId('hud').hidden = !app.gui; // gui=0 is a clean view: no panel, no status line
   window.lab = createLab(app, rendererName(gl));
   refreshMessages();
   app.start();

@@ -1,0 +1,77 @@
+// Shared e2e fixtures: open the lab at a URL and wait for its first complete frame, collect console
+// errors (every test fails on one), and measure the canvas.
+import { type Page, test as base, expect } from '@playwright/test';
+
+/** Console noise that is not an error of ours. */
+const HARMLESS = [/GPU stall due to ReadPixels/i, /Automatic fallback to software WebGL/i];
+
+export const SMALL = 'size=480x270&gui=0';
+
+export const test = base.extend<{ consoleErrors: string[] }>({
+  consoleErrors: async ({ page }, use) => {
+    const errors: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error' && !HARMLESS.some((h) => h.test(m.text()))) errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+    await use(errors);
+    expect(errors, 'console errors').toEqual([]);
+  },
+});
+export { expect };
+
+/** Navigate and wait until the first frame with every texture loaded has been drawn. */
+export async function openLab(page: Page, query: string): Promise<void> {
+  await page.goto(`/?${query}`);
+  await page.waitForFunction(() => window.lab !== undefined);
+  await page.evaluate(() => window.lab?.ready);
+}
+
+export interface CanvasStats {
+  width: number;
+  height: number;
+  mean: number;
+  std: number;
+  webgl2: boolean;
+}
+
+/** Luminance statistics of the canvas as drawn (read back through lab.pixels()). */
+export async function canvasStats(page: Page): Promise<CanvasStats> {
+  return page.evaluate(() => {
+    const lab = window.lab;
+    if (!lab) throw new Error('no lab');
+    const { width, height, data } = lab.pixels();
+    let s = 0;
+    let s2 = 0;
+    const n = width * height;
+    for (let i = 0; i < data.length; i += 4) {
+      const y = 0.2126 * (data[i] ?? 0) + 0.7152 * (data[i + 1] ?? 0) + 0.0722 * (data[i + 2] ?? 0);
+      s += y;
+      s2 += y * y;
+    }
+    const mean = s / n;
+    const canvas = document.getElementById('view') as HTMLCanvasElement;
+    const ctx = canvas.getContext('webgl2');
+    return { width, height, mean, std: Math.sqrt(Math.max(s2 / n - mean * mean, 0)), webgl2: ctx instanceof WebGL2RenderingContext };
+  });
+}
+
+/** Mean absolute per-channel difference between the canvas now and an earlier capture. */
+export async function captureCanvas(page: Page): Promise<number[]> {
+  return page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
+}
+
+export function meanAbsDiff(a: readonly number[], b: readonly number[]): number {
+  let d = 0;
+  for (let i = 0; i < a.length; i++) d += Math.abs((a[i] ?? 0) - (b[i] ?? 0));
+  return d / Math.max(a.length, 1);
+}
+
+/** Every assertion a render must pass before anything technique-specific. */
+export async function expectRendered(page: Page): Promise<CanvasStats> {
+  const s = await canvasStats(page);
+  expect(s.webgl2, 'WebGL2 context').toBe(true);
+  expect(s.std, `canvas is flat (luminance std ${s.std.toFixed(2)})`).toBeGreaterThan(8);
+  expect(await page.evaluate(() => window.lab?.errors() ?? ['no lab'])).toEqual([]);
+  return s;
+}
