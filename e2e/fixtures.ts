@@ -7,6 +7,9 @@ const HARMLESS = [/GPU stall due to ReadPixels/i, /Automatic fallback to softwar
 
 export const SMALL = 'size=480x270&gui=0';
 
+/** Stylesheet for baseline screenshots: hides the text overlays (pixels only, not fonts). */
+export const CANVAS_ONLY = 'e2e/canvas-only.css';
+
 export const test = base.extend<{ consoleErrors: string[] }>({
   consoleErrors: async ({ page }, use) => {
     const errors: string[] = [];

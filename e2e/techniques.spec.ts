@@ -1,7 +1,7 @@
 // Data-driven over the registry: every technique, and every view it has, renders at a fixed time,
 // is not flat, logs no error, and matches its committed baseline.
 import { TECHNIQUES } from '../src/techniques';
-import { SMALL, expect, expectRendered, openLab, test } from './fixtures';
+import { CANVAS_ONLY, SMALL, expect, expectRendered, openLab, test } from './fixtures';
 
 for (const t of TECHNIQUES) {
   const view = t.params.find((p) => p.name === 'view');
@@ -11,7 +11,7 @@ for (const t of TECHNIQUES) {
       await openLab(page, `technique=${t.slug}&t=2&view=${v}&${SMALL}`);
       const s = await expectRendered(page);
       expect(s.width).toBe(480);
-      await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-${v}.png`);
+      await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-${v}.png`, { stylePath: CANVAS_ONLY });
       expect(consoleErrors).toEqual([]);
     });
   }
