@@ -40,6 +40,10 @@ export interface Lab {
   renderer(): string;
   /** Successful program swaps so far (hot reload and technique switches). */
   programVersion(): number;
+  /** The assembled fragment source of the running program (prelude, inlined includes, main). */
+  source(): string;
+  /** The app's JS time per frame outside the draw call, over the last frames (ms). */
+  frameStats(): { frames: number; medianMs: number; p95Ms: number };
 }
 
 export function createLab(app: App, renderer: string): Lab {
@@ -89,5 +93,11 @@ export function createLab(app: App, renderer: string): Lab {
     pixels: () => ({ width: app.canvas.width, height: app.canvas.height, data: app.readCanvas() }),
     renderer: () => renderer,
     programVersion: () => app.programs.version,
+    source: () => app.programs.current?.code ?? '',
+    frameStats() {
+      const xs = [...app.cpuMs].sort((a, b) => a - b);
+      const at = (q: number): number => xs[Math.min(xs.length - 1, Math.floor(q * xs.length))] ?? 0;
+      return { frames: xs.length, medianMs: at(0.5), p95Ms: at(0.95) };
+    },
   };
 }

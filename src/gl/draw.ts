@@ -18,6 +18,8 @@ export interface DrawCall {
 
 export class Drawer {
   private readonly vao: WebGLVertexArrayObject;
+  /** Sampler-uniform locations per program: looked up once (a lookup can stall on the GPU process). */
+  private readonly samplerLocs = new WeakMap<WebGLProgram, (WebGLUniformLocation | null)[]>();
   constructor(private readonly gl: GL) {
     // attribute-less full-screen triangle (the vertex shader uses gl_VertexID)
     this.vao = gl.createVertexArray();
@@ -34,10 +36,14 @@ export class Drawer {
       gl.bindSampler(unit, c?.sampler ?? null);
     });
     // sampler uniforms point at fixed units; twgl's setters would bind textures themselves
-    for (let unit = 0; unit < 4; unit++) {
-      const loc = gl.getUniformLocation(call.info.program, `iChannel${unit}`);
-      if (loc) gl.uniform1i(loc, unit);
+    let locs = this.samplerLocs.get(call.info.program);
+    if (!locs) {
+      locs = [0, 1, 2, 3].map((u) => gl.getUniformLocation(call.info.program, `iChannel${u}`));
+      this.samplerLocs.set(call.info.program, locs);
     }
+    locs.forEach((loc, unit) => {
+      if (loc) gl.uniform1i(loc, unit);
+    });
     twgl.setUniforms(call.info, call.uniforms);
     gl.bindVertexArray(this.vao);
     gl.drawArrays(gl.TRIANGLES, 0, 3);

@@ -70,11 +70,17 @@ export function maxAnisotropy(gl: GL): number {
 /** Sampler objects, one per (filter, anisotropy) pair, made on first use. */
 export class SamplerCache {
   private readonly cache = new Map<string, WebGLSampler>();
-  constructor(private readonly gl: GL) {}
+  private readonly ext: EXT_texture_filter_anisotropic | null;
+  private readonly maxAniso: number;
+  constructor(private readonly gl: GL) {
+    // queried once: getParameter can be a synchronous round trip to the GPU process
+    this.ext = gl.getExtension('EXT_texture_filter_anisotropic');
+    this.maxAniso = maxAnisotropy(gl);
+  }
 
   get(filter: Filter, aniso: number): WebGLSampler {
     const gl = this.gl;
-    const a = filter === 'mipmap' ? Math.max(1, Math.min(aniso, maxAnisotropy(gl))) : 1;
+    const a = filter === 'mipmap' ? Math.max(1, Math.min(aniso, this.maxAniso)) : 1;
     const key = `${filter}/${a}`;
     const hit = this.cache.get(key);
     if (hit) return hit;
@@ -84,8 +90,7 @@ export class SamplerCache {
     gl.samplerParameteri(s, gl.TEXTURE_MAG_FILTER, filter === 'nearest' ? gl.NEAREST : gl.LINEAR);
     gl.samplerParameteri(s, gl.TEXTURE_WRAP_S, gl.REPEAT);
     gl.samplerParameteri(s, gl.TEXTURE_WRAP_T, gl.REPEAT);
-    const ext = gl.getExtension('EXT_texture_filter_anisotropic');
-    if (ext && a > 1) gl.samplerParameterf(s, ext.TEXTURE_MAX_ANISOTROPY_EXT, a);
+    if (this.ext && a > 1) gl.samplerParameterf(s, this.ext.TEXTURE_MAX_ANISOTROPY_EXT, a);
     this.cache.set(key, s);
     return s;
   }
