@@ -20,7 +20,8 @@ export default defineConfig({
     launchOptions: { executablePath: chromiumPath() as string, args: GPU_ARGS as string[] },
   },
   webServer: {
-    command: `npx vite --port ${PORT} --strictPort --host 127.0.0.1`,
+    // --bypass-lock: a developer's own `npm run dev` may be running beside the test server
+    command: `npx vite --port ${PORT} --strictPort --host 127.0.0.1 --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,

@@ -1,14 +1,19 @@
-// Wiring only: URL -> app state, app -> GUI, overlays, URL, window.lab.
+// Wiring only: URL -> app state, app -> GUI, editor, overlays, URL, window.lab.
 import { App } from './app/app';
 import { type Lab, createLab } from './app/lab-api';
+import { applySharedFragment, shareLink } from './app/share-link';
+import { exportCurrent, importInto } from './app/shadertoy-io';
 import { syncUrl } from './app/url-sync';
 import { parseUrl } from './app/url-state';
+import { SAVE_ROUTE } from './dev-server/routes';
 import { createContext, rendererName } from './gl/context';
+import { copyText, download, openImportDialog } from './gui/dialogs';
+import { createEditor } from './gui/editor';
 import { startHud } from './gui/hud';
 import { showLegend } from './gui/legend';
 import { showErrors, showFatal, showWarnings } from './gui/messages';
 import { createPanel } from './gui/panel';
-import { DEFAULT_TECHNIQUE, TECHNIQUES } from './techniques';
+import { DEFAULT_TECHNIQUE, allTechniques } from './techniques';
 
 declare global {
   interface Window {
@@ -17,6 +22,12 @@ declare global {
 }
 
 const byId = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
+const EDITOR_KEY = 'texture-lab:editor-open';
+
+async function saveToDisk(path: string, content: string): Promise<void> {
+  const res = await fetch(SAVE_ROUTE, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ path, content }) });
+  if (!res.ok) throw new Error(`save to disk failed: ${((await res.json().catch(() => ({}))) as { error?: string }).error ?? res.statusText}`);
+}
 
 function main(): void {
   const canvas = byId<HTMLCanvasElement>('view');
@@ -31,8 +42,9 @@ function main(): void {
     return;
   }
 
-  const { state, warnings } = parseUrl(window.location.search, TECHNIQUES, DEFAULT_TECHNIQUE);
-  const app = new App(gl, canvas);
+  const app = new App(gl, canvas); // loads the user's edits and imported techniques
+  applySharedFragment(app, window.location.hash);
+  const { state, warnings } = parseUrl(window.location.search, allTechniques(), DEFAULT_TECHNIQUE);
   app.setTechnique(state.technique);
   Object.assign(app.params, state.params);
   app.gui = state.gui;
@@ -60,6 +72,11 @@ function main(): void {
       .then(() => app.changed())
       .catch((e: Error) => app.warn(e.message));
   };
+  const importText = (text: string): Promise<string> =>
+    importInto(app, text).catch((e: Error) => {
+      app.warn(`import failed: ${e.message.split('\n')[0] ?? ''}`);
+      throw e;
+    });
   fileInput.addEventListener('change', () => {
     const f = fileInput.files?.[0];
     if (f) loadFile(fileChannel, f);
@@ -69,12 +86,44 @@ function main(): void {
   canvas.addEventListener('drop', (e) => {
     e.preventDefault();
     const f = e.dataTransfer?.files[0];
-    if (f) loadFile(0, f);
+    if (!f) return;
+    if (/\.(json|glsl|frag|txt)$/i.test(f.name)) void f.text().then(importText).catch(() => undefined);
+    else loadFile(0, f);
   });
 
-  const panel = createPanel(app, (channel) => {
-    fileChannel = channel;
-    fileInput.click();
+  const editorEl = byId('editor');
+  const editor = app.gui ? createEditor(editorEl, app, import.meta.env.DEV ? saveToDisk : undefined) : undefined;
+  const setEditorOpen = (open: boolean): void => {
+    editorEl.hidden = !open || !editor;
+    try {
+      localStorage.setItem(EDITOR_KEY, open ? '1' : '0');
+    } catch {
+      // preference only
+    }
+  };
+  const stored = (() => {
+    try {
+      return localStorage.getItem(EDITOR_KEY);
+    } catch {
+      return null;
+    }
+  })();
+  setEditorOpen(stored === null ? window.innerWidth >= 1200 : stored === '1');
+
+  const panel = createPanel(app, {
+    pickFile: (channel) => {
+      fileChannel = channel;
+      fileInput.click();
+    },
+    toggleEditor: () => setEditorOpen(editorEl.hidden),
+    copyShareLink: () => {
+      const r = shareLink(app);
+      if (r.ok) void copyText('Share link', r.url);
+      else app.warn(r.message);
+    },
+    copyShadertoyCode: () => void copyText('Shadertoy code (paste into a new shader’s Image tab)', exportCurrent(app).code),
+    downloadShadertoyJson: () => download(`${app.tech.slug}.shadertoy.json`, exportCurrent(app).json),
+    openImport: () => openImportDialog(importText),
   });
   const urlChanged = syncUrl(app);
   const legend = byId('legend');
@@ -86,11 +135,14 @@ function main(): void {
       app.warnings = [];
       refreshMessages();
     });
+    editor?.mark();
   };
   app.events.technique = () => {
     panel.rebuild();
+    editor?.refresh();
     refreshLegend();
   };
+  app.events.sources = () => editor?.refresh();
   app.events.messages = refreshMessages;
   app.events.state = () => {
     urlChanged();
@@ -98,7 +150,8 @@ function main(): void {
   };
 
   window.addEventListener('keydown', (e) => {
-    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLTextAreaElement) return;
+    const t = e.target as HTMLElement | null;
+    if (t instanceof HTMLInputElement || t instanceof HTMLTextAreaElement || t?.closest('.cm-editor, dialog')) return;
     if (e.code === 'Space') {
       e.preventDefault();
       if (app.clock.paused) app.clock.resume();

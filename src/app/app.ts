@@ -6,21 +6,31 @@ import { Drawer, type ChannelBinding, type DrawCall, readRgba } from '../gl/draw
 import { type Filter, SamplerCache } from '../gl/textures';
 import { type ParamValues, carryOver, coerce, isUniform, uniformName, uniformValue } from '../params';
 import type { SourceError } from '../shaders/includes';
-import { SHADERS_EVENT, shippedSources } from '../shaders/sources';
+import { SHADERS_EVENT } from '../shaders/sources';
 import { DEFAULT_TECHNIQUE, TECHNIQUES, type Technique, findTechnique } from '../techniques';
 import { CHANNELS, Channels } from './channels';
 import { Clock } from './clock';
 import { Mouse, type OrbitDelta } from './mouse';
 import { Programs } from './programs';
 import type { Size } from './url-state';
+import { Workspace } from './workspace';
 
 export interface AppEvents {
   /** The technique changed (the parameter set is new): rebuild controls. */
   technique?: () => void;
   /** Errors or warnings changed. */
   messages?: () => void;
+  /** Sources changed on disk (hot reload). */
+  sources?: () => void;
   /** Any state a URL carries changed. */
   state?: () => void;
+}
+
+/** Another program than the current one, with its own parameter values (lab.probe). */
+export interface ProgramRun {
+  info: DrawCall['info'];
+  tech: Technique;
+  params: ParamValues;
 }
 
 export class App {
@@ -31,7 +41,7 @@ export class App {
   gui = true;
   warnings: string[] = [];
   appErrors: SourceError[] = [];
-  sources: ReadonlyMap<string, string> = shippedSources;
+  readonly workspace: Workspace;
   readonly programs: Programs;
   readonly channels: Channels;
   readonly events: AppEvents = {};
@@ -49,6 +59,7 @@ export class App {
     private readonly gl: GL,
     readonly canvas: HTMLCanvasElement,
   ) {
+    this.workspace = new Workspace(safeStorage(), (m) => this.warn(m));
     this.tech = findTechnique(DEFAULT_TECHNIQUE) ?? (TECHNIQUES[0] as Technique);
     this.params = carryOver(this.tech.params, {});
     this.programs = new Programs(gl);
@@ -126,12 +137,13 @@ export class App {
   }
 
   private reloadSources(next: ReadonlyMap<string, string>): void {
-    this.sources = next;
+    this.workspace.setShipped(next);
     this.rebuild();
+    this.events.sources?.();
   }
 
   rebuild(): void {
-    this.programs.build(this.tech, this.sources);
+    this.programs.build(this.tech, this.workspace.sources());
     this.invalidate();
     this.events.messages?.();
   }
@@ -165,9 +177,11 @@ export class App {
   }
 
   /** The draw call for the current state; `overrides` replace uniforms (probes, metrics). */
-  drawCall(overrides: Record<string, unknown> = {}): DrawCall | undefined {
-    const prog = this.programs.current;
-    if (!prog) return undefined;
+  drawCall(overrides: Record<string, unknown> = {}, run?: ProgramRun): DrawCall | undefined {
+    const info = run?.info ?? this.programs.current?.info;
+    if (!info) return undefined;
+    const tech = run?.tech ?? this.tech;
+    const params = run?.params ?? this.params;
     const uniforms: Record<string, unknown> = {
       iResolution: [this.canvas.width, this.canvas.height, 1],
       iTime: this.clock.time,
@@ -180,25 +194,25 @@ export class App {
       iChannelTime: [this.clock.time, this.clock.time, this.clock.time, this.clock.time],
       u_probe: 0,
     };
-    for (const p of this.tech.params) {
-      if (isUniform(p)) uniforms[uniformName(p)] = uniformValue(p, this.params[p.name] ?? p.default);
+    for (const p of tech.params) {
+      if (isUniform(p)) uniforms[uniformName(p)] = uniformValue(p, params[p.name] ?? p.default);
     }
     const res: number[] = [];
     const channels: (ChannelBinding | undefined)[] = [];
-    const sampler = this.samplers.get(String(this.params.filter ?? 'mipmap') as Filter, Number(this.params.aniso ?? 1));
+    const sampler = this.samplers.get(String(params.filter ?? 'mipmap') as Filter, Number(params.aniso ?? 1));
     for (let i = 0; i < CHANNELS; i++) {
-      let tex = this.channels.resolve(i, this.params[`ch${i}`] as string | undefined);
+      let tex = this.channels.resolve(i, params[`ch${i}`] as string | undefined);
       res.push(tex?.width ?? 0, tex?.height ?? 0, 1);
-      if (tex && this.params.view === 'mip') tex = this.channels.mipStandIn(tex);
+      if (tex && params.view === 'mip') tex = this.channels.mipStandIn(tex);
       channels.push(tex ? { texture: tex.texture, sampler } : undefined);
     }
     uniforms.iChannelResolution = res;
-    return { info: prog.info, uniforms: { ...uniforms, ...overrides }, channels, width: this.canvas.width, height: this.canvas.height };
+    return { info, uniforms: { ...uniforms, ...overrides }, channels, width: this.canvas.width, height: this.canvas.height };
   }
 
   /** Render the current state offscreen with uniform overrides and return its pixels (bottom-up). */
-  renderOffscreen(overrides: Record<string, unknown>): Uint8Array | undefined {
-    const call = this.drawCall(overrides);
+  renderOffscreen(overrides: Record<string, unknown>, run?: ProgramRun): Uint8Array | undefined {
+    const call = this.drawCall(overrides, run);
     return call ? this.drawer.drawAndRead(call) : undefined;
   }
 
@@ -245,6 +259,17 @@ export class App {
     const done = this.afterFrame;
     this.afterFrame = [];
     for (const f of done) f();
+  }
+}
+
+/** localStorage, or undefined where the browser refuses it (privacy modes, sandboxed frames). */
+function safeStorage(): Storage | undefined {
+  try {
+    const s = window.localStorage;
+    s.getItem('texture-lab:probe');
+    return s;
+  } catch {
+    return undefined;
   }
 }
 

@@ -1,8 +1,13 @@
 // window.lab: the automation API the tests and power users drive from the console.
 import type { ParamValues, Param } from '../params';
 import type { SourceError } from '../shaders/includes';
-import { TECHNIQUES } from '../techniques';
+import { allTechniques } from '../techniques';
+import { type Periodicity, luminance, periodicity, tilePeriodPx } from '../metrics/periodicity';
+import type { ShadertoyExport } from '../shadertoy/export';
 import type { App } from './app';
+import { type ProbeResult, renderProbe } from './probes';
+import { shareLink } from './share-link';
+import { exportCurrent, importInto } from './shadertoy-io';
 import type { Size } from './url-state';
 
 export interface LabState {
@@ -25,6 +30,8 @@ export interface FetchStats {
   max: number;
   /** Number of textured (non-sky) pixels the statistics cover. */
   pixels: number;
+  /** Textured pixels whose sampled albedo is NaN or Inf (0 is the only right answer). */
+  nonFinite: number;
 }
 
 export interface Lab {
@@ -35,11 +42,28 @@ export interface Lab {
   errors(): SourceError[];
   warnings(): string[];
   fetches(): FetchStats;
+  /**
+   * Render a hidden probe shader (registry/probes.ts: references and masks for the tests) offscreen
+   * with the current settings plus `params`; the running program and the canvas stay as they are.
+   */
+  probe(slug: string, params?: Record<string, unknown>): ProbeResult;
   /** The canvas's pixels, rows bottom-up (GL order). */
   pixels(): { width: number; height: number; data: Uint8Array };
   renderer(): string;
   /** Successful program swaps so far (hot reload and technique switches). */
   programVersion(): number;
+  /**
+   * How strongly the current image repeats: normalised autocorrelation of its luminance at a lag of
+   * one tile period, height / (dist * scale) pixels (see metrics/periodicity.ts). Meaningful with
+   * camera=top, where that period is exact; warns otherwise.
+   */
+  periodicity(): Periodicity;
+  /** The current technique as Shadertoy code, save-format JSON, and the channel bindings. */
+  exportShadertoy(): ShadertoyExport;
+  /** Import Shadertoy code or JSON as a new technique; resolves with its slug after its first frame. */
+  importShadertoy(text: string): Promise<string>;
+  /** A link carrying technique, parameters, time and the edited code. */
+  shareLink(): string;
   /** The assembled fragment source of the running program (prelude, inlined includes, main). */
   source(): string;
   /** The app's JS time per frame outside the draw call, over the last frames (ms). */
@@ -56,7 +80,7 @@ export function createLab(app: App, renderer: string): Lab {
   });
   return {
     ready: app.ready,
-    techniques: () => TECHNIQUES.map((t) => ({ slug: t.slug, title: t.title, fetches: t.fetches, params: t.params })),
+    techniques: () => allTechniques().map((t) => ({ slug: t.slug, title: t.title, fetches: t.fetches, params: t.params })),
     state,
     async set(s: LabSet): Promise<LabState> {
       if (s.technique !== undefined) app.setTechnique(String(s.technique));
@@ -79,6 +103,7 @@ export function createLab(app: App, renderer: string): Lab {
       let sum = 0;
       let max = 0;
       let n = 0;
+      let nonFinite = 0;
       if (px) {
         for (let i = 0; i < px.length; i += 4) {
           if ((px[i + 1] ?? 0) < 128) continue; // sky: not textured
@@ -86,14 +111,30 @@ export function createLab(app: App, renderer: string): Lab {
           sum += c;
           max = Math.max(max, c);
           n++;
+          if ((px[i + 2] ?? 0) >= 128) nonFinite++;
         }
       }
-      return { mean: n ? sum / n : 0, max, pixels: n };
+      return { mean: n ? sum / n : 0, max, pixels: n, nonFinite };
     },
+    probe: (slug, params) => renderProbe(app, slug, params),
     pixels: () => ({ width: app.canvas.width, height: app.canvas.height, data: app.readCanvas() }),
     renderer: () => renderer,
     programVersion: () => app.programs.version,
+    periodicity(): Periodicity {
+      const { width, height } = app.canvas;
+      const lag = tilePeriodPx(height, Number(app.params.dist), Number(app.params.scale));
+      if (app.params.camera !== 'top') app.warn('periodicity: the tile period in pixels is only exact with camera=top');
+      const px = app.renderOffscreen({});
+      return px ? periodicity(luminance(px, width, height), width, height, lag) : { value: NaN, x: NaN, y: NaN, lag };
+    },
     source: () => app.programs.current?.code ?? '',
+    exportShadertoy: () => exportCurrent(app),
+    importShadertoy: (text: string) => importInto(app, text),
+    shareLink() {
+      const r = shareLink(app);
+      if (!r.ok) throw new Error(r.message);
+      return r.url;
+    },
     frameStats() {
       const xs = [...app.cpuMs].sort((a, b) => a - b);
       const at = (q: number): number => xs[Math.min(xs.length - 1, Math.floor(q * xs.length))] ?? 0;

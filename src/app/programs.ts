@@ -29,7 +29,7 @@ export class Programs {
 
   /** Build `tech` from `sources`; returns true when a new program now renders. */
   build(tech: Technique, sources: ReadonlyMap<string, string>): boolean {
-    const frag = buildFragment(tech.file, (p) => sources.get(p), tech.params);
+    const frag = buildFragment(tech.file, (p) => sources.get(p), tech.params, { before: tech.common ? [tech.common] : [], plain: tech.user });
     if (frag.errors.length > 0) {
       this.errors = frag.errors;
       return false;
@@ -56,6 +56,24 @@ export class Programs {
     this.current = { info, slug: tech.slug, code: frag.code };
     this.version++;
     return true;
+  }
+
+  /**
+   * Compile `tech` WITHOUT making it current (lab.probe's hidden shaders): shares the cache, leaves
+   * `current`, `errors` and `version` alone, and returns the errors as data.
+   */
+  compile(tech: Technique, sources: ReadonlyMap<string, string>): { info?: twgl.ProgramInfo; errors: SourceError[] } {
+    const frag = buildFragment(tech.file, (p) => sources.get(p), tech.params, { before: tech.common ? [tech.common] : [], plain: tech.user });
+    if (frag.errors.length > 0) return { errors: frag.errors };
+    const hit = this.cache.get(frag.code);
+    if (hit) return { info: hit, errors: [] };
+    const r = compileProgram(this.gl, VERTEX_SHADER, frag.code);
+    if (!r.ok) {
+      const errors = r.stage === 'fragment' ? parseCompileLog(r.log, frag.files) : [];
+      return { errors: errors.length > 0 ? errors : [{ file: tech.file, line: 0, message: r.log.trim() || 'compile failed' }] };
+    }
+    this.remember(frag.code, r.info);
+    return { info: r.info, errors: [] };
   }
 
   private remember(code: string, info: twgl.ProgramInfo): void {

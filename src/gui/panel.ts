@@ -5,7 +5,7 @@ import GUI from 'lil-gui';
 import type { App } from '../app/app';
 import { CHANNELS } from '../app/channels';
 import type { Param, ParamGroup } from '../params';
-import { TECHNIQUES } from '../techniques';
+import { allTechniques } from '../techniques';
 
 const FOLDERS: readonly [ParamGroup | undefined, string][] = [
   [undefined, 'Technique'],
@@ -19,16 +19,30 @@ export interface Panel {
   rebuild(): void;
 }
 
-/** `pickFile(channel)` opens the file picker for a channel (the page owns the input element). */
-export function createPanel(app: App, pickFile: (channel: number) => void): Panel {
+/** What the page does for the panel's buttons. */
+export interface PanelActions {
+  /** Open the file picker for a channel. */
+  pickFile(channel: number): void;
+  toggleEditor(): void;
+  copyShareLink(): void;
+  copyShadertoyCode(): void;
+  downloadShadertoyJson(): void;
+  openImport(): void;
+}
+
+export function createPanel(app: App, actions: PanelActions): Panel {
   const gui = new GUI({ title: 'Texture Lab' });
   const pick = { technique: app.tech.slug };
-  const options = Object.fromEntries(TECHNIQUES.map((t) => [t.title, t.slug]));
-  gui
-    .add(pick, 'technique', options)
-    .name('technique')
-    .onChange((slug: string) => app.setTechnique(slug))
-    .listen();
+  const options = (): Record<string, string> => Object.fromEntries(allTechniques().map((t) => [t.title, t.slug]));
+  const onPick = (slug: string): void => void app.setTechnique(slug);
+  let picker = gui.add(pick, 'technique', options()).name('technique').onChange(onPick).listen();
+
+  const share = gui.addFolder('Code, share, Shadertoy');
+  share.add(actions, 'toggleEditor').name('show / hide code editor');
+  share.add(actions, 'copyShareLink').name('copy share link');
+  share.add(actions, 'copyShadertoyCode').name('Shadertoy: copy code');
+  share.add(actions, 'downloadShadertoyJson').name('Shadertoy: download JSON');
+  share.add(actions, 'openImport').name('import from Shadertoy…');
 
   const time = gui.addFolder('Time');
   const clock = app.clock;
@@ -72,6 +86,7 @@ export function createPanel(app: App, pickFile: (channel: number) => void): Pane
   const rebuild = (): void => {
     for (const f of folders) f.destroy();
     folders = [];
+    picker = picker.options(options()).name('technique').onChange(onPick).listen(); // imports add entries
     pick.technique = app.tech.slug;
     for (const [group, title] of FOLDERS) {
       const ps = app.tech.params.filter((p) => p.group === group);
@@ -81,7 +96,7 @@ export function createPanel(app: App, pickFile: (channel: number) => void): Pane
       if (group === 'texture') {
         for (let i = 0; i < CHANNELS; i++) {
           if (!ps.some((p) => p.name === `ch${i}`)) continue;
-          f.add({ load: () => pickFile(i) }, 'load').name(`iChannel${i}: load image…`);
+          f.add({ load: () => actions.pickFile(i) }, 'load').name(`iChannel${i}: load image…`);
         }
       }
       folders.push(f);

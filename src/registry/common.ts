@@ -6,8 +6,12 @@ import { type ViewName, samplerParams, sceneParams, viewParam } from '../scene-p
 export interface Technique {
   readonly slug: string;
   readonly title: string;
-  /** Path under shaders/. */
+  /** Path under shaders/ (user techniques: under user/, kept in the browser). */
   readonly file: string;
+  /** A Shadertoy Common tab inlined before the file (imported shaders). */
+  readonly common?: string;
+  /** True for techniques the user imported (kept in the browser, not in the repo). */
+  readonly user?: boolean;
   /** Where the technique comes from (cited in the shader header and the Shadertoy export). */
   readonly source: string;
   readonly summary: string;
@@ -16,6 +20,14 @@ export interface Technique {
   readonly params: readonly Param[];
   /** Views the e2e suite screenshots besides "shaded" (defaults to every view the technique has). */
   readonly baselineViews?: readonly ViewName[];
+}
+
+/**
+ * The same parameter list with choice `name` offering `options` (each in its domain) and, if given,
+ * a different default: e.g. the seam camera preset only where an axis switch is there to frame.
+ */
+export function offer(params: readonly Param[], name: string, options: readonly string[], def?: string): Param[] {
+  return params.map((p) => (p.name === name && p.kind === 'choice' ? { ...p, options, default: def ?? p.default } : p));
 }
 
 /** A technique's own parameters, then the shared scene, view, sampler and channel settings. */

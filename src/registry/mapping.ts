@@ -1,7 +1,7 @@
 // Mapping techniques: how a texture is projected onto surfaces of every orientation.
-import type { FloatParam } from '../params';
-import { channelParam } from '../scene-params';
-import { type Technique, withScene } from './common';
+import type { ChoiceParam, FloatParam } from '../params';
+import { type ViewName, channelParam } from '../scene-params';
+import { type Technique, offer, withScene } from './common';
 
 export const k: FloatParam = {
   kind: 'float',
@@ -14,6 +14,37 @@ export const k: FloatParam = {
   help: 'exponent of the projection blend weights',
 };
 
+export const lookup: ChoiceParam = {
+  kind: 'choice',
+  name: 'lookup',
+  label: 'lookup',
+  options: ['texture', 'grad'],
+  default: 'texture',
+  help: 'texture: texture() with implicit derivatives, mip seams where the projection axis flips; grad: textureGrad with the derivatives of the continuous position, no seams',
+};
+
+export const compare: ChoiceParam = {
+  kind: 'choice',
+  name: 'compare',
+  label: 'compare',
+  options: ['split', 'off'],
+  default: 'split',
+  help: 'split: the left half always uses hardware dFdx(pos), the right half the chosen derivatives',
+};
+
+export const mapping: ChoiceParam = {
+  kind: 'choice',
+  name: 'mapping',
+  label: 'object mapping',
+  options: ['biplanar', 'triplanar'],
+  default: 'biplanar',
+  help: 'projection on the objects (the ground is always planar, uv = p.xz)',
+};
+
+const VIEWS: readonly ViewName[] = ['shaded', 'mip', 'fetches', 'weights'];
+/** The camera presets where an axis switch is there to frame. */
+const SEAM_CAMERAS = ['orbit', 'top', 'seam'];
+
 export const MAPPING: readonly Technique[] = [
   {
     slug: 'triplanar',
@@ -22,6 +53,33 @@ export const MAPPING: readonly Technique[] = [
     source: 'https://iquilezles.org/articles/biplanar',
     summary: 'Three planar projections blended by pow(|n|, k): 3 textureGrad fetches.',
     fetches: 3,
-    params: withScene([k], ['shaded', 'mip', 'fetches', 'weights'], [channelParam(0, 'stones')]),
+    params: offer(withScene([k], VIEWS, [channelParam(0, 'stones')]), 'camera', SEAM_CAMERAS),
+  },
+  {
+    slug: 'biplanar',
+    title: 'Biplanar mapping',
+    file: 'techniques/biplanar.glsl',
+    source: 'https://iquilezles.org/articles/biplanar',
+    summary: 'The major and median axis planes only, weights remapped by 1/sqrt(3) and shaped by pow(w, k/8): 2 textureGrad fetches.',
+    fetches: 2,
+    params: offer(withScene([k], VIEWS, [channelParam(0, 'stones')]), 'camera', SEAM_CAMERAS),
+  },
+  {
+    slug: 'gradients',
+    title: 'Gradients: texture() vs textureGrad()',
+    file: 'techniques/gradients.glsl',
+    source: 'https://iquilezles.org/articles/biplanar',
+    summary: 'Biplanar mapping with texture() (mip seams where the axis flips) or textureGrad() of the continuous position (none): 2 fetches.',
+    fetches: 2,
+    params: offer(withScene([lookup, k], VIEWS, [channelParam(0, 'uv-checker')]), 'camera', SEAM_CAMERAS, 'seam'),
+  },
+  {
+    slug: 'ray-differentials',
+    title: 'Ray differentials',
+    file: 'techniques/ray-differentials.glsl',
+    source: 'https://iquilezles.org/articles/filteringrm',
+    summary: 'Mip selection for a ray marcher: hardware dFdx(pos), per-quad rd + dFdx(rd), or analytic neighbour rays on the tangent plane; planar ground, tri/biplanar objects. 1 fetch on the ground, 2 on objects.',
+    fetches: 2,
+    params: withScene([compare, mapping, k], VIEWS, [channelParam(0, 'stones')]),
   },
 ];

@@ -14,8 +14,15 @@ export interface FragmentSource {
   errors: SourceError[];
 }
 
-export function buildFragment(entry: string, lookup: SourceLookup, params: readonly Param[]): FragmentSource {
-  const r = resolveIncludes(entry, lookup, 1);
-  const code = [buildPrelude(params), r.code, `#line 1 0`, MAIN].join('\n');
+export interface BuildOptions {
+  /** Files inlined ahead of the entry, e.g. a Shadertoy Common tab. */
+  before?: readonly string[];
+  /** Shadertoy's header alone (imported shaders), without the app's own declarations. */
+  plain?: boolean;
+}
+
+export function buildFragment(entry: string, lookup: SourceLookup, params: readonly Param[], opts: BuildOptions = {}): FragmentSource {
+  const r = resolveIncludes(entry, lookup, 1, opts.before ?? []);
+  const code = [buildPrelude(params, opts.plain), r.code, `#line 1 0`, MAIN].join('\n');
   return { code, files: [PRELUDE_FILE, ...r.files], errors: r.errors };
 }

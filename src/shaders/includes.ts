@@ -41,9 +41,10 @@ export function joinPath(from: string, rel: string): string | null {
 
 /**
  * Resolve `entry` and everything it includes. `firstIndex` is the source-string number the first
- * file gets (the prelude before it is string 0).
+ * file gets (the prelude before it is string 0). `before` are files inlined ahead of the entry
+ * (a Shadertoy Common tab), sharing its each-file-once set.
  */
-export function resolveIncludes(entry: string, lookup: SourceLookup, firstIndex = 1): Resolved {
+export function resolveIncludes(entry: string, lookup: SourceLookup, firstIndex = 1, before: readonly string[] = []): Resolved {
   const files: string[] = [];
   const errors: SourceError[] = [];
   const done = new Set<string>();
@@ -88,10 +89,9 @@ export function resolveIncludes(entry: string, lookup: SourceLookup, firstIndex 
     stack.pop();
   };
 
-  if (lookup(entry) === undefined) {
-    errors.push({ file: entry, line: 0, message: `shader file not found: ${entry}` });
-  } else {
-    visit(entry);
+  for (const file of [...before, entry]) {
+    if (lookup(file) === undefined) errors.push({ file, line: 0, message: `shader file not found: ${file}` });
+    else if (!done.has(file)) visit(file);
   }
   return { code: out.join('\n'), files, errors };
 }

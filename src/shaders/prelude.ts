@@ -58,8 +58,9 @@ export function appDeclarations(): string[] {
   ];
 }
 
-export function buildPrelude(params: readonly Param[]): string {
-  return [SHADERTOY_HEADER, ...appDeclarations(), ...paramDeclarations(params), ''].join('\n');
+/** `plain`: Shadertoy's header alone, for imported shaders that must see exactly what the site gives. */
+export function buildPrelude(params: readonly Param[], plain = false): string {
+  return [SHADERTOY_HEADER, ...(plain ? [] : appDeclarations()), ...paramDeclarations(params), ''].join('\n');
 }
 
 /** Shadertoy's Image-pass main(): alpha forced to 1. */

@@ -3,16 +3,21 @@
 //   vec4 sceneColor(SceneHit h, vec3 albedo)
 // Views: shaded (lit), mip (albedo unlit: the app binds a texture whose mip levels are flat colours),
 // fetches (heatmap of g_fetches, 0..HEAT_MAX), weights (g_weights as rgb), cells / index (g_debug).
-// u_probe == 1 is the app's exact read-out for lab.fetches(): r = fetches/255, g = 1 if textured.
+// u_probe == 1 is the app's exact read-out for lab.fetches(): r = fetches/255, g = 1 if textured,
+// b = 1 if the albedo is NaN or Inf.
 #ifndef DEBUG_SCENE_COLOR
 #define DEBUG_SCENE_COLOR
 #include "../scene/light.glsl"
 #include "../common/globals.glsl"
 #include "heat.glsl"
+#include "non-finite.glsl"
 
 vec4 sceneColor(SceneHit h, vec3 albedo) {
     bool sky = h.id == ID_SKY;
-    if (u_probe == 1) return vec4(sky ? 0.0 : float(g_fetches) / 255.0, sky ? 0.0 : 1.0, 0.0, 1.0);
+    if (u_probe == 1) {
+        bool bad = !sky && debugNonFinite(vec4(albedo, 0.0));
+        return vec4(sky ? 0.0 : float(g_fetches) / 255.0, sky ? 0.0 : 1.0, bad ? 1.0 : 0.0, 1.0);
+    }
     vec3 col;
     if (sky)                         col = sceneSky(h.rd);
     else if (u_view == VIEW_MIP)     col = albedo;

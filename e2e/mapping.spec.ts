@@ -1,0 +1,293 @@
+// The mapping techniques measured, not eyeballed: fetch counts, biplanar against a one-fetch
+// reference, NaN/Inf at every k, where texture() and textureGrad() differ, and how many silhouette
+// pixels each derivative method gets wrong. Numbers go into the assertion messages and the log.
+import type { Page } from '@playwright/test';
+import { MAPPING } from '../src/registry/mapping';
+import { SMALL, expect, expectRendered, openLab, test } from './fixtures';
+import {
+  type Mask,
+  type Rgba,
+  and,
+  channel,
+  count,
+  diffMask,
+  dilate,
+  edgeMask,
+  maskOf,
+  mipLevels,
+  not,
+  pixelDiff,
+  quadMask,
+} from './images';
+
+/** lab.set and wait for the frame. */
+async function set(page: Page, technique: string, params: Record<string, unknown>): Promise<void> {
+  await page.evaluate(([t, p]) => window.lab?.set({ technique: t as string, params: p as Record<string, unknown> }), [technique, params] as const);
+}
+
+async function canvas(page: Page): Promise<Rgba> {
+  return page.evaluate(() => {
+    const p = window.lab?.pixels();
+    if (!p) throw new Error('no lab');
+    return { width: p.width, height: p.height, data: Array.from(p.data) };
+  });
+}
+
+/** A hidden probe shader rendered with the current settings plus `params`; fails on its errors. */
+async function probe(page: Page, slug: string, params: Record<string, unknown> = {}): Promise<Rgba> {
+  const r = await page.evaluate(([s, p]) => {
+    const x = window.lab?.probe(s as string, p as Record<string, unknown>);
+    if (!x) throw new Error('no lab');
+    return { width: x.width, height: x.height, data: Array.from(x.data), errors: x.errors, warnings: x.warnings };
+  }, [slug, params] as const);
+  expect(r.errors, `probe ${slug} errors`).toEqual([]);
+  expect(r.warnings, `probe ${slug} warnings`).toEqual([]);
+  return r;
+}
+
+const pct = (a: number, b: number): string => `${((100 * a) / Math.max(b, 1)).toFixed(1)}%`;
+const log = (line: string): void => console.log(`[mapping] ${line}`);
+
+test('fetch counts: triplanar 3, biplanar 2, gradients 2 either way, ray-differentials 1 ground / 2 or 3 objects', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=triplanar&t=2&${SMALL}`);
+  await expectRendered(page);
+  const fetches = () => page.evaluate(() => window.lab?.fetches());
+  for (const t of MAPPING) {
+    await set(page, t.slug, {});
+    const f = await fetches();
+    const msg = `${t.slug} (registry says ${t.fetches}): ${JSON.stringify(f)}`;
+    log(msg);
+    expect(f?.pixels, msg).toBeGreaterThan(50_000);
+    expect(f?.max, msg).toBe(t.fetches);
+    expect(f?.nonFinite, msg).toBe(0);
+    if (t.slug !== 'ray-differentials') expect(f?.mean, msg).toBe(t.fetches);
+  }
+  expect(MAPPING.find((t) => t.slug === 'triplanar')?.fetches).toBe(3);
+  expect(MAPPING.find((t) => t.slug === 'biplanar')?.fetches).toBe(2);
+
+  for (const lookup of ['texture', 'grad']) {
+    await set(page, 'gradients', { lookup, camera: 'seam' });
+    const f = await fetches();
+    expect(f, `gradients lookup=${lookup}: ${JSON.stringify(f)}`).toMatchObject({ mean: 2, max: 2 });
+  }
+  // ray-differentials: the top view sees only ground (planar: 1), the orbit view mixes in objects
+  await set(page, 'ray-differentials', { camera: 'top' });
+  const top = await fetches();
+  expect(top, `ray-differentials, ground only: ${JSON.stringify(top)}`).toMatchObject({ mean: 1, max: 1 });
+  await set(page, 'ray-differentials', { camera: 'orbit', mapping: 'triplanar' });
+  const tri = await fetches();
+  log(`ray-differentials orbit, triplanar objects: ${JSON.stringify(tri)}`);
+  expect(tri?.max, JSON.stringify(tri)).toBe(3);
+  expect(tri?.mean, JSON.stringify(tri)).toBeGreaterThan(1);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('biplanar at the default k equals one planar textureGrad fetch on axis-aligned faces', async ({ page, consoleErrors }) => {
+  for (const camera of ['orbit', 'seam']) {
+    await openLab(page, `technique=biplanar&t=2&camera=${camera}&${SMALL}`);
+    await expectRendered(page);
+    expect(await page.evaluate(() => window.lab?.state().params.k)).toBe(8);
+    const bip = await canvas(page);
+    const ref = await probe(page, 'planar-reference');
+    const aligned = maskOf(channel(await probe(page, 'scene-axes'), 2), (v) => v > 127);
+    let maxIn = 0;
+    let diffOut = 0;
+    for (let i = 0; i < aligned.length; i++) {
+      const d = pixelDiff(bip, ref, i);
+      if (aligned[i]) maxIn = Math.max(maxIn, d);
+      else if (d > 2) diffOut++;
+    }
+    const n = count(aligned);
+    const msg = `camera=${camera}: ${n} axis-aligned pixels, largest channel difference there ${maxIn}; elsewhere ${diffOut} of ${aligned.length - n} pixels differ (> 2): the blend regions`;
+    log(`biplanar vs planar reference, ${msg}`);
+    expect(n, msg).toBeGreaterThan(camera === 'orbit' ? 40_000 : 3_000);
+    expect(maxIn, msg).toBe(0);
+  }
+  expect(consoleErrors).toEqual([]);
+});
+
+test('no NaN or Inf at k = 1, 8, 64, 128: every direction, the exact cube diagonals, the scene', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=biplanar&t=2&${SMALL}`);
+  for (const k of [1, 8, 64, 128]) {
+    const img = await probe(page, 'biplanar-weights', { k });
+    const bad = maskOf(channel(img, 0), (v) => v > 127);
+    const ok = maskOf(channel(img, 1), (v) => v > 127);
+    const naive = maskOf(channel(img, 2), (v) => v > 127);
+    // the 8 exact diagonals are the first 8 pixels of the bottom row (GL order)
+    const diag = Array.from({ length: 8 }, (_, x) => ({ bad: bad[x], ok: ok[x], naive: naive[x] }));
+    const msg =
+      `k=${k}: ${count(bad)} non-finite of ${bad.length} directions, ${bad.length - count(ok)} with weights outside 0..1 or not summing to 1; ` +
+      `exact diagonals bad ${diag.filter((d) => d.bad).length}/8, ok ${diag.filter((d) => d.ok).length}/8; ` +
+      `the unguarded pow(w, k/8)/(w.x+w.y) is NaN/Inf at ${count(naive)} directions (${diag.filter((d) => d.naive).length}/8 diagonals)`;
+    log(msg);
+    expect(count(bad), msg).toBe(0);
+    expect(count(ok), msg).toBe(bad.length);
+    // the check can see a NaN: the seed's unguarded division does produce one at the diagonal at k=128
+    if (k === 128) expect(diag.filter((d) => d.naive).length, msg).toBe(8);
+    if (k <= 64) expect(count(naive), msg).toBe(0);
+
+    for (const camera of ['orbit', 'seam']) {
+      await set(page, 'biplanar', { k, camera });
+      const f = await page.evaluate(() => window.lab?.fetches());
+      expect(f?.nonFinite, `biplanar scene, k=${k}, camera=${camera}: ${JSON.stringify(f)}`).toBe(0);
+    }
+  }
+  expect(consoleErrors).toEqual([]);
+});
+
+/** Per-pixel keys from the scene-axes probe: biplanar (major, median) code and the object id. */
+async function axes(page: Page): Promise<{ planes: Uint8Array; id: Uint8Array; width: number; height: number }> {
+  const img = await probe(page, 'scene-axes');
+  return { planes: channel(img, 0), id: channel(img, 1), width: img.width, height: img.height };
+}
+
+test('gradients: texture() differs from textureGrad() on the axis-switch lines and nearly nowhere else', async ({ page, consoleErrors }) => {
+  // hardware derivatives for the grad lookup: then both differentiate in screen space and differ
+  // ONLY in the coordinate they differentiate (jumping vs continuous), so silhouettes cancel out
+  await openLab(page, `technique=gradients&t=2&camera=seam&derivatives=hardware&lookup=texture&${SMALL}`);
+  await expectRendered(page);
+  const tex = await canvas(page);
+  await set(page, 'gradients', { lookup: 'grad' });
+  const grad = await canvas(page);
+  const { planes, id, width, height } = await axes(page);
+  const major = Uint8Array.from(planes, (v) => Math.floor(v / 3));
+  const switchQuads = quadMask(planes, width, height); // major or median axis differs inside the quad
+  const majorQuads = and(quadMask(major, width, height), not(quadMask(id, width, height))); // on one object
+  const textured = maskOf(id, (v) => v > 0);
+
+  const diff = diffMask(tex, grad, 4);
+  const nDiff = count(diff);
+  const inLines = count(and(diff, dilate(switchQuads, width, height, 1)));
+  const linesHit = count(and(majorQuads, diff));
+  const msg =
+    `${nDiff} pixels differ (> 4) of ${count(textured)} textured; ${inLines} (${pct(inLines, nDiff)}) lie on the axis-switch quads (+1 px); ` +
+    `${count(majorQuads)} pixels lie in quads where the major axis flips on one object, ${linesHit} (${pct(linesHit, count(majorQuads))}) of them differ`;
+  log(`gradients texture vs grad, derivatives=hardware: ${msg}`);
+  expect(nDiff, msg).toBeGreaterThan(300);
+  expect(inLines / nDiff, msg).toBeGreaterThan(0.97);
+  expect(linesHit / count(majorQuads), msg).toBeGreaterThan(0.6);
+  expect(nDiff / count(textured), msg).toBeLessThan(0.05);
+
+  // view=mip: along those lines texture() takes a far coarser level than textureGrad()
+  await set(page, 'gradients', { view: 'mip', lookup: 'texture' });
+  const texMip = mipLevels(await canvas(page));
+  await set(page, 'gradients', { lookup: 'grad' });
+  const gradMip = mipLevels(await canvas(page));
+  let n = 0;
+  let coarser = 0;
+  let finest = 0;
+  let sumTex = 0;
+  let sumGrad = 0;
+  majorQuads.forEach((m, i) => {
+    const a = texMip[i] ?? NaN;
+    const b = gradMip[i] ?? NaN;
+    if (!m || Number.isNaN(a) || Number.isNaN(b)) return;
+    n++;
+    sumTex += a;
+    sumGrad += b;
+    if (a >= b + 2) coarser++;
+    if (a < 0.5) finest++;
+  });
+  const mipMsg =
+    `on ${n} major-switch pixels: mean level texture() ${(sumTex / n).toFixed(2)}, textureGrad ${(sumGrad / n).toFixed(2)}; ` +
+    `${coarser} (${pct(coarser, n)}) at least 2 levels coarser, ${finest} at the finest level (the issue expected the finest ` +
+    `colour there; measured: the jump makes the derivative huge, so the sampler takes a COARSE level)`;
+  log(`gradients view=mip: ${mipMsg}`);
+  expect(n, mipMsg).toBeGreaterThan(200);
+  expect(coarser / n, mipMsg).toBeGreaterThan(0.6);
+
+  // for the record: with the default analytic derivatives grad also differs at silhouettes
+  await set(page, 'gradients', { view: 'shaded', derivatives: 'analytic', lookup: 'texture' });
+  const texA = await canvas(page);
+  await set(page, 'gradients', { lookup: 'grad' });
+  const diffA = diffMask(texA, await canvas(page), 4);
+  const sil = dilate(edgeMask(id, width, height), width, height, 1);
+  log(
+    `gradients texture vs grad, derivatives=analytic: ${count(diffA)} differ; ${count(and(diffA, dilate(switchQuads, width, height, 1)))} on switch lines, ` +
+      `${count(and(and(diffA, sil), not(dilate(switchQuads, width, height, 1))))} on silhouettes only, rest ${count(and(diffA, and(not(sil), not(dilate(switchQuads, width, height, 1)))))}`,
+  );
+  expect(consoleErrors).toEqual([]);
+});
+
+/** Pixels where two view=mip images disagree on the level (by more than `tol` levels; colour jump where a level can't be read). */
+function levelMismatch(a: Rgba, b: Rgba, tol: number): Mask {
+  const la = mipLevels(a);
+  const lb = mipLevels(b);
+  return Uint8Array.from(la, (x, i) => {
+    const y = lb[i] ?? NaN;
+    if (Number.isNaN(x) || Number.isNaN(y)) return pixelDiff(a, b, i) > 64 ? 1 : 0;
+    return Math.abs(x - y) > tol ? 1 : 0;
+  });
+}
+
+test('ray-differentials: analytic gets markedly fewer silhouette pixels wrong than hardware (vs a supersampled reference)', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=ray-differentials&t=2&compare=off&view=mip&${SMALL}`);
+  await expectRendered(page);
+  const ref = await probe(page, 'ray-differentials-reference');
+  const valid = maskOf(channel(await probe(page, 'ray-differentials-reference', { out: 'valid' }), 0), (v) => v > 127);
+  const { id, width, height } = await axes(page);
+  const near = and(and(dilate(edgeMask(id, width, height), width, height, 1), maskOf(id, (v) => v > 0)), valid);
+  const far = and(and(not(dilate(edgeMask(id, width, height), width, height, 1)), maskOf(id, (v) => v > 0)), valid);
+  const result: Record<string, { near: number; far: number }> = {};
+  for (const derivatives of ['hardware', 'quad', 'analytic']) {
+    await set(page, 'ray-differentials', { derivatives });
+    const wrong = levelMismatch(await canvas(page), ref, 1);
+    result[derivatives] = { near: count(and(wrong, near)), far: count(and(wrong, far)) };
+  }
+  const r = (m: string): { near: number; far: number } => result[m] ?? { near: NaN, far: NaN };
+  const msg =
+    `pixels whose mip level differs by > 1 from the supersampled reference, of ${count(near)} textured pixels within 2 px of a silhouette ` +
+    `(${count(far)} elsewhere; ${count(maskOf(id, (v) => v > 0)) - count(valid)} textured pixels unmeasurable): ` +
+    ['hardware', 'quad', 'analytic'].map((m) => `${m} ${r(m).near} near / ${r(m).far} elsewhere`).join(', ');
+  log(`ray-differentials: ${msg}`);
+  expect(count(near), msg).toBeGreaterThan(2_000);
+  expect(r('hardware').near, msg).toBeGreaterThan(300);
+  expect(r('analytic').near * 4, msg).toBeLessThan(r('hardware').near);
+  expect(r('quad').near * 2, msg).toBeLessThan(r('hardware').near);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('bad k, view, derivatives and choices from the URL or the console are clamped or defaulted, with a visible warning', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=biplanar&t=2&k=500&view=sideways&derivatives=magic&camera=nowhere&${SMALL}`);
+  await expectRendered(page);
+  const warnings = page.locator('#warnings');
+  await expect(warnings).toBeVisible();
+  await expect(warnings).toContainText('k: 500 is outside 1..128; clamped to 128');
+  await expect(warnings).toContainText('view: "sideways" is not one of shaded | mip | fetches | weights; using "shaded"');
+  await expect(warnings).toContainText('derivatives: "magic" is not one of hardware | quad | analytic; using "analytic"');
+  await expect(warnings).toContainText('camera: "nowhere"');
+  expect(await page.evaluate(() => window.lab?.state().params)).toMatchObject({ k: 128, view: 'shaded', derivatives: 'analytic', camera: 'orbit' });
+
+  // the seam preset exists only where there is an axis switch to frame
+  await openLab(page, `technique=ray-differentials&t=2&camera=seam&compare=both&mapping=cubic&${SMALL}`);
+  await expect(warnings).toContainText('camera: "seam" is not one of orbit | top');
+  await expect(warnings).toContainText('compare: "both"');
+  await expect(warnings).toContainText('mapping: "cubic"');
+  expect(await page.evaluate(() => window.lab?.state().params)).toMatchObject({ camera: 'orbit', compare: 'split', mapping: 'biplanar' });
+
+  // the console: lab.set validates the same way
+  await openLab(page, `technique=gradients&t=2&${SMALL}`);
+  await page.evaluate(() => window.lab?.set({ params: { k: -3, view: 'x-ray', derivatives: 42, lookup: 'magic' } }));
+  await expect(warnings).toContainText('k: -3 is outside 1..128; clamped to 1');
+  await expect(warnings).toContainText('view: "x-ray"');
+  await expect(warnings).toContainText('derivatives: "42"');
+  await expect(warnings).toContainText('lookup: "magic" is not one of texture | grad; using "texture"');
+  expect(await page.evaluate(() => window.lab?.state().params)).toMatchObject({ k: 1, view: 'shaded', derivatives: 'analytic', lookup: 'texture' });
+  await page.evaluate(() => window.lab?.set({ params: { k: 'Infinity' } }));
+  await expect(warnings).toContainText('k: "Infinity" is not a number; using 8');
+  await expectRendered(page);
+  expect((await page.evaluate(() => window.lab?.fetches()))?.nonFinite).toBe(0);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the comparisons that matter, as baselines: the seam and its fix, hardware vs analytic', async ({ page, consoleErrors }) => {
+  for (const [name, query] of [
+    ['gradients-grad-mip', 'technique=gradients&lookup=grad&view=mip'],
+    ['ray-differentials-hardware-mip', 'technique=ray-differentials&compare=off&derivatives=hardware&view=mip'],
+  ] as const) {
+    await openLab(page, `${query}&t=2&${SMALL}`);
+    await expectRendered(page);
+    await expect(page.locator('#view')).toHaveScreenshot(`${name}.png`);
+  }
+  expect(consoleErrors).toEqual([]);
+});

@@ -1,0 +1,138 @@
+// Fork into Shadertoy and back: every technique's export renders, in a page with nothing of the
+// app, the image the app shows; importing the export gives it again; bad imports are refused.
+import type { Page } from '@playwright/test';
+import { SHADERTOY_HEADER } from '../src/shaders/prelude';
+import { TECHNIQUES } from '../src/techniques';
+import { renderBare } from './bare-render';
+import { captureCanvas, expect, expectRendered, openLab, test } from './fixtures';
+
+const W = 320;
+const H = 180;
+const T = 2;
+const QUERY = (slug: string) => `technique=${slug}&t=${T}&aniso=1&size=${W}x${H}&gui=0`;
+
+/** Per-channel differences: mean, and the share of values off by more than 2 levels. */
+function compare(a: readonly number[], b: readonly number[]): { mean: number; off: number } {
+  let sum = 0;
+  let off = 0;
+  for (let i = 0; i < a.length; i++) {
+    if (i % 4 === 3) continue;
+    const d = Math.abs((a[i] ?? 0) - (b[i] ?? 0));
+    sum += d;
+    if (d > 2) off++;
+  }
+  const n = (a.length / 4) * 3;
+  return { mean: sum / n, off: off / n };
+}
+
+async function bareRender(page: Page, ex: { code: string; channels: { channel: number; texture: string; filter: string; vflip: boolean }[] }): Promise<number[]> {
+  const bare = await page.context().newPage();
+  await bare.goto('/e2e/bare.html');
+  const px = await bare.evaluate(renderBare, { header: SHADERTOY_HEADER, code: ex.code, channels: ex.channels, width: W, height: H, time: T });
+  await bare.close();
+  return px;
+}
+
+for (const t of TECHNIQUES) {
+  test(`${t.slug}: the exported code renders the app's image in a bare page`, async ({ page, consoleErrors }) => {
+    await openLab(page, QUERY(t.slug));
+    await expectRendered(page);
+    const app = await captureCanvas(page);
+    const ex = await page.evaluate(() => window.lab?.exportShadertoy());
+    if (!ex) throw new Error('no export');
+    expect(ex.channels.length).toBeGreaterThan(0);
+    for (const c of ex.channels) expect(c).toMatchObject({ filter: 'mipmap', wrap: 'repeat', vflip: true, texture: expect.stringMatching(/^http.*\/textures\/.+\.png$/) });
+    const bare = await bareRender(page, ex);
+    const d = compare(app, bare);
+    expect(d.mean, `mean |app - bare| = ${d.mean.toFixed(4)}, ${(d.off * 100).toFixed(3)}% off by > 2`).toBeLessThan(0.05);
+    expect(d.off).toBeLessThan(0.001);
+    expect(consoleErrors).toEqual([]);
+  });
+}
+
+test('importing the exported JSON gives the same image again (round trip)', async ({ page, consoleErrors }) => {
+  await openLab(page, QUERY('triplanar'));
+  const original = await captureCanvas(page);
+  const ex = await page.evaluate(() => window.lab?.exportShadertoy());
+  const slug = await page.evaluate((json) => window.lab?.importShadertoy(json), ex?.json ?? '');
+  expect(slug).toMatch(/^user-/);
+  await page.evaluate(() => window.lab?.set({ params: { aniso: 1 } }));
+  const state = await page.evaluate(() => window.lab?.state());
+  expect(state?.technique).toBe(slug);
+  const d = compare(original, await captureCanvas(page));
+  expect(d.mean, `round trip mean diff ${d.mean}`).toBeLessThan(0.05);
+  // kept like any edit: still there after a reload
+  await openLab(page, `technique=${slug}&t=${T}&aniso=1&size=${W}x${H}&gui=0`);
+  expect(await page.evaluate(() => window.lab?.state().technique)).toBe(slug);
+  expect(compare(original, await captureCanvas(page)).mean).toBeLessThan(0.05);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('a Shadertoy JSON with a Common part imports and runs at once; so does plain code', async ({ page, consoleErrors }) => {
+  await openLab(page, QUERY('triplanar'));
+  const json = JSON.stringify({
+    Shader: {
+      info: { name: 'Gradient test' },
+      renderpass: [
+        { type: 'common', code: 'vec3 tint(vec2 uv) { return vec3(uv, 0.5 + 0.5 * sin(iTime)); }' },
+        { type: 'image', code: 'void mainImage(out vec4 o, in vec2 p) { vec2 uv = p / iResolution.xy; o = vec4(tint(uv) * texture(iChannel0, uv).rgb, 1.0); }', inputs: [{ ctype: 'texture', channel: 0, src: '/media/a/ad56fba948dfba9ae698198c109e71f118a54d209c0ea50d77ea546abad89c57.png' }] },
+      ],
+    },
+  });
+  const slug = await page.evaluate((j) => window.lab?.importShadertoy(j), json);
+  expect(slug).toBe('user-gradient-test');
+  await expectRendered(page);
+  expect(await page.evaluate(() => window.lab?.state().params.ch0)).toBe('stones');
+  const plain = await page.evaluate(() => window.lab?.importShadertoy('void mainImage(out vec4 o, in vec2 p) { o = vec4(p / iResolution.xy, 0.2, 1.0); }'));
+  expect(plain).toBe('user-imported-shader');
+  const s = await expectRendered(page);
+  expect(s.mean).toBeGreaterThan(50);
+  expect(consoleErrors).toEqual([]);
+});
+
+const BAD: [string, string][] = [
+  ['truncated JSON', '{"Shader": {"renderpass": [{"type": "image", "code": "void mainIm'],
+  ['wrong types', '{"renderpass": {"code": 1}}'],
+  ['empty code', '{"renderpass": [{"type": "image", "code": ""}]}'],
+  ['code that does not compile', 'void mainImage(out vec4 o, in vec2 p) { o = vec4(undefinedThing); }'],
+  ['a huge file', `void mainImage(out vec4 o, in vec2 p) { o = vec4(1.0); }\n//${'x'.repeat(1_200_000)}`],
+  ['a multipass shader', '[{"renderpass": [{"type": "buffer", "name": "Buffer A", "code": "void mainImage(out vec4 o, in vec2 p){o=vec4(1);}"}, {"type": "image", "code": "void mainImage(out vec4 o, in vec2 p){o=vec4(1);}"}]}]'],
+];
+
+test('malformed imports get a clear message and leave the running technique untouched', async ({ page, consoleErrors }) => {
+  await openLab(page, QUERY('triplanar'));
+  const before = await captureCanvas(page);
+  for (const [name, text] of BAD) {
+    const msg = await page.evaluate((t) => window.lab?.importShadertoy(t).then(() => 'resolved', (e: Error) => e.message), text);
+    expect(msg, name).not.toBe('resolved');
+    expect(msg?.length, `${name}: ${msg}`).toBeGreaterThan(15);
+    expect(await page.evaluate(() => window.lab?.state().technique), name).toBe('triplanar');
+    expect(await page.evaluate(() => window.lab?.errors()), name).toEqual([]);
+  }
+  await page.evaluate(() => window.lab?.set({}));
+  expect(compare(before, await captureCanvas(page)).mean).toBe(0);
+  expect(await page.evaluate(() => window.lab?.techniques().filter((t) => t.slug.startsWith('user-')).length)).toBe(0);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the import dialog shows the message for a bad paste', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=triplanar&t=${T}&size=${W}x${H}`);
+  await page.getByText('import from Shadertoy…').click();
+  await page.locator('dialog textarea').fill('{"Shader": {"renderpass": 5}}');
+  await page.locator('dialog').getByRole('button', { name: 'import' }).click();
+  await expect(page.locator('dialog .message')).toContainText('renderpass');
+  await page.locator('dialog').getByRole('button', { name: 'cancel' }).click();
+  await expectRendered(page);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the dev-server write endpoint refuses paths outside shaders/ and cross-origin requests', async ({ page, request }) => {
+  await openLab(page, QUERY('triplanar'));
+  for (const path of ['../package.json', '../index.html.glsl', '/etc/passwd.glsl', 'lib/../../x.glsl', '..%2Fx.glsl', '%2e%2e/x.glsl', 'lib\\..\\..\\x.glsl']) {
+    const r = await request.post('/__lab/save', { data: { path, content: 'x' } });
+    expect(r.status(), path).toBe(403);
+  }
+  const cross = await request.post('/__lab/save', { data: { path: 'x.glsl', content: 'x' }, headers: { Origin: 'http://evil.example' } });
+  expect(cross.status()).toBe(403);
+  expect((await request.get('/__lab/save')).status()).toBe(405);
+});

@@ -1,0 +1,191 @@
+// Texture repetition (issue 4): fetch counts, the periodicity metric in the top view, variation=0
+// giving back the plain repeat, no mip seam at tile borders, baselines, bad input.
+import type { Page } from '@playwright/test';
+import { TILING } from '../src/registry/tiling';
+import { SMALL, captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test } from './fixtures';
+
+/** Top view, 270 px for 9 world units at scale 0.5: one tile = 270 / (9 * 0.5) = 60 px exactly, 8 x 4.5 tiles. */
+const TOP = `camera=top&dist=9&t=2&${SMALL}`;
+const TILE_PX = 60;
+const PERSPECTIVE = `t=2&${SMALL}`;
+const METHODS = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual'] as const;
+const FETCHES: Record<string, number> = { 'tiling-repeat': 1, 'tiling-offset': 4, 'tiling-voronoi': 9, 'tiling-virtual': 3 };
+/**
+ * Measured here (SwiftShader, 480x270 top view, defaults): repeat 1.000; at variation=1 offset 0.07,
+ * voronoi 0.19, virtual 0.30. The bound leaves room for texture or default changes while still
+ * meaning "less than half the repeat's correlation".
+ */
+const MAX_METHOD_PERIODICITY = 0.5;
+
+interface Diff {
+  mean: number;
+  max: number;
+  /** Pixels with a channel off by more than 8 levels. */
+  off: number;
+}
+
+function pixelDiff(a: readonly number[], b: readonly number[]): Diff {
+  let max = 0;
+  let off = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    let m = 0;
+    for (let c = 0; c < 3; c++) m = Math.max(m, Math.abs((a[i + c] ?? 0) - (b[i + c] ?? 0)));
+    max = Math.max(max, m);
+    if (m > 8) off++;
+  }
+  return { mean: meanAbsDiff(a, b), max, off };
+}
+
+const set = (page: Page, technique: string, params: Record<string, unknown>): Promise<unknown> =>
+  page.evaluate(([t, p]) => window.lab?.set({ technique: t, params: p }), [technique, params] as const);
+const periodicity = (page: Page) =>
+  page.evaluate(() => {
+    const p = window.lab?.periodicity();
+    if (!p) throw new Error('no lab');
+    return p;
+  });
+
+test('every tiling technique costs its fetches on every textured pixel: 1, 4, 9, 3', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=tiling-repeat&${PERSPECTIVE}`);
+  for (const t of TILING) {
+    await set(page, t.slug, {});
+    const f = await page.evaluate(() => window.lab?.fetches());
+    const msg = `${t.slug}: ${JSON.stringify(f)}`;
+    expect(t.fetches, msg).toBe(FETCHES[t.slug]);
+    expect(f?.pixels, msg).toBeGreaterThan(1000);
+    expect(f?.mean, msg).toBe(t.fetches);
+    expect(f?.max, msg).toBe(t.fetches);
+  }
+  expect(consoleErrors).toEqual([]);
+});
+
+test('periodicity: the plain repeat repeats, the three methods at full variation do not', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=tiling-repeat&${TOP}`);
+  await expectRendered(page);
+  const rep = await periodicity(page);
+  expect(rep.lag).toBe(TILE_PX);
+  expect(rep.value, `tiling-repeat periodicity ${rep.value.toFixed(3)}`).toBeGreaterThanOrEqual(0.95);
+  const seen: string[] = [`tiling-repeat ${rep.value.toFixed(3)}`];
+  for (const m of METHODS) {
+    await set(page, m, { variation: 1 });
+    await expectRendered(page);
+    const p = await periodicity(page);
+    seen.push(`${m} ${p.value.toFixed(3)} (x ${p.x.toFixed(3)}, y ${p.y.toFixed(3)})`);
+    expect(p.value, `periodicity at variation=1 must be < ${MAX_METHOD_PERIODICITY}: ${seen.join(', ')}`).toBeLessThan(MAX_METHOD_PERIODICITY);
+    await set(page, m, { variation: 0 });
+    const p0 = await periodicity(page);
+    expect(p0.value, `${m} at variation=0: ${p0.value.toFixed(4)} (repeat ${rep.value.toFixed(4)})`).toBeCloseTo(rep.value, 3);
+  }
+  console.log(`periodicity at a lag of ${TILE_PX} px: ${seen.join(', ')}`);
+  // outside the top view the tile period in pixels is unknown: the metric says so
+  await set(page, 'tiling-repeat', { camera: 'orbit' });
+  await periodicity(page);
+  expect((await page.evaluate(() => window.lab?.warnings()))?.join('\n')).toMatch(/periodicity: .*camera=top/);
+  expect(consoleErrors).toEqual([]);
+});
+
+for (const [name, query] of [['top', TOP], ['perspective', PERSPECTIVE]] as const) {
+  test(`variation=0 gives back the plain repeat image (${name} view)`, async ({ page, consoleErrors }) => {
+    await openLab(page, `technique=tiling-repeat&${query}`);
+    await expectRendered(page);
+    const rep = await captureCanvas(page);
+    for (const m of METHODS) {
+      await set(page, m, { variation: 0 });
+      const d = pixelDiff(rep, await captureCanvas(page));
+      const msg = `${m} variation=0 vs tiling-repeat: mean ${d.mean.toFixed(4)}, max ${d.max}, off ${d.off}`;
+      console.log(msg);
+      expect(d.mean, msg).toBeLessThan(0.05);
+      expect(d.max, msg).toBeLessThanOrEqual(2);
+    }
+    expect(consoleErrors).toEqual([]);
+  });
+
+  test(`view=mip: no mip seam at tile borders for any method (${name} view)`, async ({ page, consoleErrors }) => {
+    // The mip debug texture has one flat colour per level, so view=mip shows the level chosen. The
+    // plain repeat samples the continuous uv (no jump anywhere): a method whose derivatives are right
+    // chooses the same level at every pixel, tile borders included, so its mip image is the repeat's.
+    await openLab(page, `technique=tiling-repeat&view=mip&${query}`);
+    const rep = await captureCanvas(page);
+    const white = (px: readonly number[]): number => {
+      let n = 0;
+      for (let i = 0; i < px.length; i += 4) if ((px[i] ?? 0) > 250 && (px[i + 1] ?? 0) > 250 && (px[i + 2] ?? 0) > 250) n++;
+      return n;
+    };
+    if (name === 'top') {
+      // orthographic: one footprint everywhere, so one level (not the finest) and a flat image
+      expect(white(rep), 'the top view is minified: level 0 (white) nowhere').toBe(0);
+      expect(pixelDiff(rep, rep.map((_, i) => rep[i % 4] ?? 0)).off, 'one mip level over the whole top view').toBe(0);
+    }
+    for (const m of METHODS) {
+      await set(page, m, { variation: 1, grads: 'continuous' });
+      const px = await captureCanvas(page);
+      const d = pixelDiff(rep, px);
+      const msg = `${m} mip vs repeat mip: mean ${d.mean.toFixed(4)}, max ${d.max}, off ${d.off}, white ${white(px)} (repeat ${white(rep)})`;
+      console.log(msg);
+      expect(white(px), msg).toBe(white(rep));
+      expect(d.off, msg).toBe(0);
+      // negative control: the seed's texture() takes derivatives of the jumped uv and draws seams
+      // (in the top view the index of tiling-virtual reads the flat mip texture too, so it never jumps)
+      if (name === 'top' && m === 'tiling-virtual') continue;
+      await set(page, m, { grads: 'implicit' });
+      const bad = pixelDiff(rep, await captureCanvas(page));
+      expect(bad.off, `${m} with grads=implicit must show seams: off ${bad.off}`).toBeGreaterThan(500);
+      await set(page, m, { grads: 'continuous' });
+    }
+    expect(consoleErrors).toEqual([]);
+  });
+}
+
+for (const t of TILING) {
+  const debug = t.params.find((p) => p.name === 'view' && p.kind === 'choice' && (p.options.includes('cells') || p.options.includes('index')));
+  const debugView = debug?.kind === 'choice' ? (debug.options.includes('cells') ? 'cells' : 'index') : undefined;
+  test(`${t.slug}: baselines of the top view and a high perspective`, async ({ page, consoleErrors }) => {
+    await openLab(page, `technique=${t.slug}&${TOP}`);
+    await expectRendered(page);
+    await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-top.png`);
+    if (debugView) {
+      await openLab(page, `technique=${t.slug}&view=${debugView}&${TOP}`);
+      await expectRendered(page);
+      await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-top-${debugView}.png`);
+    }
+    // looking down the ground toward the horizon: the repeat's grid is plainest here
+    await openLab(page, `technique=${t.slug}&yaw=20&pitch=28&dist=16&${PERSPECTIVE}`);
+    await expectRendered(page);
+    await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-overview.png`);
+    expect(consoleErrors).toEqual([]);
+  });
+}
+
+test('bad tiling parameters from the URL are clamped or defaulted with a visible warning', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=tiling-voronoi&variation=7&falloff=banana&grads=sideways&${TOP}`);
+  await expectRendered(page);
+  const warnings = page.locator('#warnings');
+  await expect(warnings).toBeVisible();
+  await expect(warnings).toContainText('variation: 7 is outside 0..1; clamped to 1');
+  await expect(warnings).toContainText('falloff: "banana" is not a number; using 5');
+  await expect(warnings).toContainText('grads: "sideways"');
+  expect((await page.evaluate(() => window.lab?.state()))?.params).toMatchObject({ variation: 1, falloff: 5, grads: 'continuous' });
+  const withWarnings = await captureCanvas(page);
+  await openLab(page, `technique=tiling-voronoi&${TOP}`);
+  expect(meanAbsDiff(withWarnings, await captureCanvas(page)), 'same image as the clean URL').toBeLessThan(0.01);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('bad tiling parameters from the console are clamped or defaulted with a visible warning', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=tiling-virtual&${TOP}`);
+  await page.evaluate(() => window.lab?.set({ params: { variations: 1000, frequency: 'NaN', contrast: -1, variation: '0.5x' } }));
+  await expectRendered(page);
+  const warnings = page.locator('#warnings');
+  await expect(warnings).toBeVisible();
+  await expect(warnings).toContainText('variations: 1000 is outside 1..32; clamped to 32');
+  await expect(warnings).toContainText('frequency: "NaN" is not a number; using 0.1');
+  await expect(warnings).toContainText('contrast: -1 is outside 0..1; clamped to 0');
+  await expect(warnings).toContainText('variation: "0.5x" is not a number; using 1');
+  expect((await page.evaluate(() => window.lab?.state()))?.params).toMatchObject({ variations: 32, frequency: 0.1, contrast: 0, variation: 1 });
+  // a zero-width blend would make smoothstep(e, e, x) undefined: the range stops short of it
+  await set(page, 'tiling-offset', { blend: 0 });
+  await expectRendered(page);
+  expect((await page.evaluate(() => window.lab?.state()))?.params.blend).toBe(0.02);
+  await expect(warnings).toContainText('blend: 0 is outside 0.02..1; clamped to 0.02');
+  expect(consoleErrors).toEqual([]);
+});

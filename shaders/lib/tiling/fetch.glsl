@@ -1,0 +1,23 @@
+// tilingFetch: one fetch of a per-tile transformed uv, for the texture-repetition techniques.
+// Source: Inigo Quilez, https://iquilezles.org/articles/texturerepetition
+//   vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy)
+//   "s" texture, "uv" the tile's transformed coordinate (it jumps at tile borders), "dx"/"dy" the
+//   screen-space derivatives of the CONTINUOUS uv, transformed like uv (a mirror flips their sign)
+// textureGrad with those derivatives selects the same mip on both sides of a tile border: no seam.
+// A technique that declares the choice grads = continuous | implicit (GRADS_IMPLICIT is then
+// defined) can show the seed's error instead: texture(), whose implicit derivatives are those of the
+// JUMPED uv, so a 2x2 pixel quad straddling a border sees a derivative of a whole tile, picks a
+// far too coarse mip and draws a seam line along every border.
+// Cost: 1 fetch.
+#ifndef TILING_FETCH
+#define TILING_FETCH
+#include "../sample/fetch.glsl"
+
+vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
+#ifdef GRADS_IMPLICIT
+    if (u_grads == GRADS_IMPLICIT) return fetchTex(s, uv); // deliberately wrong: the seed's version
+#endif
+    return fetchGrad(s, uv, dx, dy);
+}
+
+#endif

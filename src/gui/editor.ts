@@ -1,0 +1,176 @@
+// The code editor panel (CodeMirror 6): the current technique's file and the library files it
+// includes as tabs; edits compile as you type (debounced) or on Ctrl/Cmd+Enter; compile errors are
+// marked at their line in the file they belong to; modified files are marked and revertible.
+import { StreamLanguage } from '@codemirror/language';
+import { shader } from '@codemirror/legacy-modes/mode/clike';
+import { type Diagnostic, lintGutter, setDiagnostics } from '@codemirror/lint';
+import { EditorState } from '@codemirror/state';
+import { EditorView, keymap } from '@codemirror/view';
+import { oneDark } from '@codemirror/theme-one-dark';
+import { basicSetup } from 'codemirror';
+import type { App } from '../app/app';
+import { resolveIncludes } from '../shaders/includes';
+
+const DEBOUNCE_MS = 350;
+
+export interface Editor {
+  /** The technique or the sources changed: refresh tabs, text and markers. */
+  refresh(): void;
+  /** Errors changed: re-mark them. */
+  mark(): void;
+  current(): string;
+  show(path: string): void;
+}
+
+export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: string, text: string) => Promise<void>) | undefined): Editor {
+  const tabs = document.createElement('nav');
+  tabs.className = 'tabs';
+  const notice = document.createElement('div');
+  notice.className = 'notice';
+  notice.hidden = true;
+  const bar = document.createElement('div');
+  bar.className = 'bar';
+  const host = document.createElement('div');
+  host.className = 'cm-host';
+  root.append(tabs, bar, notice, host);
+
+  let path = app.tech.file;
+  let timer: number | undefined;
+  const states = new Map<string, EditorState>();
+
+  const compileNow = (): boolean => {
+    window.clearTimeout(timer);
+    timer = undefined;
+    app.rebuild();
+    return true;
+  };
+
+  const extensions = [
+    basicSetup,
+    oneDark,
+    StreamLanguage.define(shader),
+    lintGutter(),
+    keymap.of([{ key: 'Mod-Enter', run: compileNow, preventDefault: true }]),
+    EditorView.updateListener.of((u) => {
+      if (!u.docChanged) return;
+      app.workspace.edit(path, u.state.doc.toString()); // persisted at once: nothing is lost
+      renderTabs();
+      window.clearTimeout(timer);
+      timer = window.setTimeout(compileNow, DEBOUNCE_MS);
+    }),
+  ];
+
+  const stateFor = (p: string): EditorState => {
+    const text = app.workspace.sources().get(p) ?? '';
+    const s = states.get(p);
+    if (s && s.doc.toString() === text) return s;
+    const fresh = EditorState.create({ doc: text, extensions });
+    states.set(p, fresh);
+    return fresh;
+  };
+  const view = new EditorView({ state: stateFor(path), parent: host });
+
+  const files = (): string[] => {
+    const t = app.tech;
+    const r = resolveIncludes(t.file, (p) => app.workspace.sources().get(p), 1, t.common ? [t.common] : []);
+    return r.files.length > 0 ? r.files : [t.file];
+  };
+
+  const button = (label: string, title: string, onClick: () => void): HTMLButtonElement => {
+    const b = document.createElement('button');
+    b.textContent = label;
+    b.title = title;
+    b.addEventListener('click', onClick);
+    return b;
+  };
+
+  // a tab shows the file name, with its folder where two files share a name
+  const label = (f: string, all: readonly string[]): string => {
+    const name = f.split('/').pop() ?? f;
+    return all.filter((g) => g.endsWith(`/${name}`) || g === name).length > 1 ? f.split('/').slice(-2).join('/') : name;
+  };
+
+  const renderTabs = (): void => {
+    const all = files();
+    tabs.replaceChildren(
+      ...all.map((f) => {
+        const b = button(`${label(f, all)}${app.workspace.modified(f) ? ' ●' : ''}`, f, () => show(f));
+        b.className = f === path ? 'tab active' : 'tab';
+        b.dataset.path = f;
+        return b;
+      }),
+    );
+    revert.disabled = !app.workspace.modified(path);
+    if (save) save.disabled = !app.workspace.modified(path) || path.startsWith('user/');
+  };
+
+  const revert = button('revert to file', 'discard your browser edits of this file', () => {
+    app.workspace.revert(path);
+    states.delete(path);
+    view.setState(stateFor(path));
+    renderTabs();
+    compileNow();
+  });
+  const save = saveToDisk
+    ? button('save to disk', 'write this file back under shaders/ (dev server only)', () => {
+        saveToDisk(path, view.state.doc.toString()).catch((e: Error) => app.warn(e.message));
+      })
+    : undefined;
+  const title = document.createElement('span');
+  title.className = 'path';
+  bar.append(title, button('▶ compile', 'compile now (Ctrl/Cmd+Enter)', compileNow), revert, ...(save ? [save] : []));
+
+  const renderNotice = (): void => {
+    const stale = app.workspace.stale();
+    notice.replaceChildren();
+    notice.hidden = stale.length === 0;
+    for (const f of stale) {
+      const row = document.createElement('div');
+      row.append(
+        document.createTextNode(`${f} changed on disk while you have browser edits of it. `),
+        button('load disk version', 'discard your edit and show the file from disk', () => {
+          app.workspace.edits.revert(f);
+          app.workspace.setShipped(app.workspace.shipped);
+          states.delete(f);
+          refresh();
+          compileNow();
+        }),
+        button('keep mine', 'keep your browser edit', () => {
+          app.workspace.keepMine(f);
+          renderNotice();
+        }),
+      );
+      notice.append(row);
+    }
+  };
+
+  const show = (p: string): void => {
+    path = p;
+    title.textContent = p;
+    view.setState(stateFor(p));
+    renderTabs();
+    mark();
+  };
+
+  const mark = (): void => {
+    const doc = view.state.doc;
+    const diags: Diagnostic[] = app
+      .errors()
+      .filter((e) => e.file === path)
+      .map((e) => {
+        const line = doc.line(Math.min(Math.max(e.line, 1), doc.lines));
+        return { from: line.from, to: line.to, severity: 'error', message: e.message };
+      });
+    view.dispatch(setDiagnostics(view.state, diags));
+  };
+
+  const refresh = (): void => {
+    const fs = files();
+    if (!fs.includes(path)) path = app.tech.file;
+    show(path);
+    renderNotice();
+  };
+
+  refresh();
+  return { refresh, mark, current: () => path, show };
+}

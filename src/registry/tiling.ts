@@ -1,0 +1,129 @@
+// Texture-repetition techniques: how one tileable texture covers a large ground without showing
+// its tile grid. https://iquilezles.org/articles/texturerepetition
+import type { ChoiceParam, FloatParam } from '../params';
+import { channelParam } from '../scene-params';
+import { type Technique, withScene } from './common';
+
+const SOURCE = 'https://iquilezles.org/articles/texturerepetition';
+
+export const variation: FloatParam = {
+  kind: 'float',
+  name: 'variation',
+  label: 'variation',
+  min: 0,
+  max: 1,
+  step: 0.01,
+  default: 1,
+  help: '0 = exactly the plain repeat, 1 = the full per-tile variation',
+};
+
+export const grads: ChoiceParam = {
+  kind: 'choice',
+  name: 'grads',
+  label: 'uv derivatives',
+  options: ['continuous', 'implicit'],
+  default: 'continuous',
+  help: "continuous: textureGrad with the derivatives of the uv before the per-tile jump (no seams); implicit: the seed's texture(), mip seams at every jump",
+};
+
+export const blend: FloatParam = {
+  kind: 'float',
+  name: 'blend',
+  label: 'blend width',
+  min: 0.02,
+  max: 1,
+  step: 0.01,
+  default: 0.5,
+  help: 'width of the smoothstep between neighbouring tiles, in tiles (0.5 = iq: smoothstep(0.25, 0.75))',
+};
+
+export const falloff: FloatParam = {
+  kind: 'float',
+  name: 'falloff',
+  label: 'falloff',
+  min: 1,
+  max: 32,
+  step: 0.5,
+  default: 5,
+  help: 'k of the cell weights exp(-k d²): larger = sharper cells, less blur',
+};
+
+export const variations: FloatParam = {
+  kind: 'float',
+  name: 'variations',
+  label: 'virtual variations',
+  min: 1,
+  max: 32,
+  step: 1,
+  default: 8,
+  help: 'number of offset variations the index chooses between',
+};
+
+export const frequency: FloatParam = {
+  kind: 'float',
+  name: 'frequency',
+  label: 'index frequency',
+  min: 0.005,
+  max: 0.5,
+  step: 0.005,
+  // iq uses 0.005 with a 256² white-noise index; noise.png is already smooth (finest lattice 1/16 of
+  // the image), so 0.1 (a lattice cell ≈ 0.6 tiles) lets the index change about once per tile
+  default: 0.1,
+  help: 'index-texture periods per tile: how fast the index changes from tile to tile',
+};
+
+export const contrast: FloatParam = {
+  kind: 'float',
+  name: 'contrast',
+  label: 'contrast',
+  min: 0,
+  max: 1,
+  step: 0.01,
+  default: 0.1,
+  help: 'the blend term c·Σ(a − b) that lets the brighter variation win (iq: 0.1; 0 = plain average)',
+};
+
+const stones = [channelParam(0, 'stones')];
+
+export const TILING: readonly Technique[] = [
+  {
+    slug: 'tiling-repeat',
+    title: 'Tiling: plain repeat',
+    file: 'techniques/tiling-repeat.glsl',
+    source: SOURCE,
+    summary: 'The baseline: one textureGrad fetch with REPEAT, the tile grid in plain view.',
+    fetches: 1,
+    params: withScene([], ['shaded', 'mip', 'fetches'], stones),
+  },
+  {
+    slug: 'tiling-offset',
+    title: 'Tiling: random offset + mirror per tile',
+    file: 'techniques/tiling-offset.glsl',
+    source: SOURCE,
+    summary: "iq's technique 1: a random offset and mirror per tile, 4 tiles blended by a smoothstep.",
+    fetches: 4,
+    params: withScene([variation, blend, grads], ['shaded', 'mip', 'fetches', 'cells'], stones),
+  },
+  {
+    slug: 'tiling-voronoi',
+    title: 'Tiling: smooth Voronoi bombing',
+    file: 'techniques/tiling-voronoi.glsl',
+    source: SOURCE,
+    summary: "iq's technique 2: 3×3 cells with a random point and offset each, weights exp(-k d²) renormalised.",
+    fetches: 9,
+    params: withScene([variation, falloff, grads], ['shaded', 'mip', 'fetches', 'cells'], stones),
+  },
+  {
+    slug: 'tiling-virtual',
+    title: 'Tiling: virtual pattern from an index texture',
+    file: 'techniques/tiling-virtual.glsl',
+    source: SOURCE,
+    summary: "iq's technique 3: a low-frequency index picks 2 of n offset variations, blended with a contrast term.",
+    fetches: 3,
+    params: withScene(
+      [variation, variations, frequency, contrast, grads],
+      ['shaded', 'mip', 'fetches', 'index'],
+      [channelParam(0, 'stones'), channelParam(1, 'noise')],
+    ),
+  },
+];
