@@ -67,6 +67,7 @@ test('saving shader files hot-swaps the program, keeps state, and reports errors
 
   // 3. a broken included library file: the error points into the library file
   write(TECH, techSrc);
+  await expect.poll(() => errors(page), { timeout: 20_000 }).toEqual([]);
   const libLine = 19;
   write(LIB, withLineAt(libSrc, libLine, '    vec3 oops = undefinedThing;'));
   await expect(page.locator('#errors')).toContainText(`lib/sample/triplanar.glsl:${libLine}`, { timeout: 20_000 });
@@ -74,16 +75,18 @@ test('saving shader files hot-swaps the program, keeps state, and reports errors
   expect(libErr).toMatchObject({ file: 'lib/sample/triplanar.glsl', line: libLine });
   expect(libErr?.message).toContain('undefinedThing');
 
-  // 4. a missing include: reported at the including file and line
+  // 4. a missing include: reported at the including file and line (one change at a time)
   write(LIB, libSrc);
+  await expect.poll(() => errors(page), { timeout: 20_000 }).toEqual([]);
   const inc = techSrc.split('\n').findIndex((l) => l.includes('#include "../lib/sample/triplanar.glsl"')) + 1;
   write(TECH, techSrc.replace('#include "../lib/sample/triplanar.glsl"', '#include "../lib/sample/missing.glsl"'));
   await expect.poll(async () => (await errors(page))[0]?.message ?? '', { timeout: 20_000 }).toContain('not found');
   expect((await errors(page))[0]).toMatchObject({ file: 'techniques/triplanar.glsl', line: inc });
 
   // 5. an include cycle: reported, nothing breaks
-  write(LIB, `${libSrc}\n#include "../../techniques/triplanar.glsl"\n`);
   write(TECH, techSrc);
+  await expect.poll(() => errors(page), { timeout: 20_000 }).toEqual([]);
+  write(LIB, `${libSrc}\n#include "../../techniques/triplanar.glsl"\n`);
   await expect.poll(async () => (await errors(page))[0]?.message ?? '', { timeout: 20_000 }).toContain('cycle');
 
   // 6. restore: errors clear, the original image is back
@@ -94,4 +97,47 @@ test('saving shader files hot-swaps the program, keeps state, and reports errors
   expect(meanAbsDiff(good, await captureCanvas(page))).toBeLessThan(0.01);
   expect(await page.evaluate(() => (window as unknown as { marker?: number }).marker)).toBe(42);
   expect(consoleErrors).toEqual([]);
+});
+
+test.describe('with browser edits', () => {
+  test.use({ viewport: { width: 1400, height: 800 } });
+
+  test('a disk change keeps the browser edit and offers the disk version; save to disk writes the file', async ({ page, consoleErrors }) => {
+    test.setTimeout(120_000);
+    const techSrc = readFileSync(TECH, 'utf8');
+    originals.set(TECH, techSrc); // the save-to-disk step writes it through the dev server
+    await openLab(page, 'technique=triplanar&t=2&size=320x180');
+    const line = techSrc.split('\n').findIndex((l) => l.includes('fragColor = sceneColor(h, albedo);')) + 1;
+    const row = page.locator('#editor .cm-line').nth(line - 1);
+    await row.click();
+    await page.keyboard.press('End');
+    const v0 = await version(page);
+    await page.keyboard.insertText(' fragColor.rgb *= 0.25;');
+    await expect.poll(() => version(page)).toBeGreaterThan(v0);
+    await page.evaluate(() => window.lab?.set({}));
+    const mine = await captureCanvas(page);
+
+    // the file changes on disk: my edit stays on screen, a notice offers the disk version
+    write(TECH, techSrc.replace('fragColor = sceneColor(h, albedo);', 'fragColor = sceneColor(h, albedo).gbra;'));
+    await expect(page.locator('#editor .notice')).toContainText('techniques/triplanar.glsl changed on disk', { timeout: 20_000 });
+    await page.evaluate(() => window.lab?.set({}));
+    expect(meanAbsDiff(mine, await captureCanvas(page)), 'browser edit still renders').toBe(0);
+    await expect(page.locator('#editor .cm-content')).toContainText('fragColor.rgb *= 0.25;');
+    const v1 = await version(page);
+    await page.getByRole('button', { name: 'load disk version' }).click();
+    await expect(page.locator('#editor .cm-content')).toContainText('sceneColor(h, albedo).gbra;');
+    await expect.poll(() => version(page)).toBeGreaterThan(v1);
+    await expect(page.locator('#editor .notice')).toBeHidden();
+
+    // edit again, then save to disk: the file on disk is the editor's text, the mark goes away
+    await page.locator('#editor .cm-line').nth(line - 1).click();
+    await page.keyboard.press('End');
+    await page.keyboard.insertText(' // saved from the browser');
+    await expect(page.locator('#editor .tab.active')).toContainText('●');
+    await page.getByRole('button', { name: 'save to disk' }).click();
+    await expect.poll(() => readFileSync(TECH, 'utf8'), { timeout: 20_000 }).toContain('// saved from the browser');
+    await expect(page.locator('#editor .tab.active')).not.toContainText('●', { timeout: 20_000 });
+    expect(await errors(page)).toEqual([]);
+    expect(consoleErrors).toEqual([]);
+  });
 });

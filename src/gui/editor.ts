@@ -4,7 +4,7 @@
 import { StreamLanguage } from '@codemirror/language';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { type Diagnostic, lintGutter, setDiagnostics } from '@codemirror/lint';
-import { EditorState } from '@codemirror/state';
+import { EditorState, Prec } from '@codemirror/state';
 import { EditorView, keymap } from '@codemirror/view';
 import { oneDark } from '@codemirror/theme-one-dark';
 import { basicSetup } from 'codemirror';
@@ -50,7 +50,8 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     oneDark,
     StreamLanguage.define(shader),
     lintGutter(),
-    keymap.of([{ key: 'Mod-Enter', run: compileNow, preventDefault: true }]),
+    // highest precedence: basicSetup binds Mod-Enter to "insert blank line"
+    Prec.highest(keymap.of([{ key: 'Mod-Enter', run: compileNow, preventDefault: true }])),
     EditorView.updateListener.of((u) => {
       if (!u.docChanged) return;
       app.workspace.edit(path, u.state.doc.toString()); // persisted at once: nothing is lost

@@ -1,0 +1,123 @@
+// The in-page editor: edits compile as you type, errors are marked at the right line of the right
+// file, edits survive a reload, revert restores the shipped file, and share links carry the code.
+import type { Page } from '@playwright/test';
+import { captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test } from './fixtures';
+
+test.use({ viewport: { width: 1400, height: 800 } });
+const QUERY = 'technique=triplanar&t=2&size=320x180';
+const version = (page: Page) => page.evaluate(() => window.lab?.programVersion() ?? -1);
+
+/** Put the cursor at the end of a 1-based line of the shown file and type text there. */
+async function typeAtEndOfLine(page: Page, line: number, text: string): Promise<void> {
+  const row = page.locator('#editor .cm-line').nth(line - 1);
+  await row.click();
+  await page.keyboard.press('End');
+  await page.keyboard.insertText(text);
+}
+
+test('typing compiles (debounced), marks errors at their line, and Ctrl+Enter compiles at once', async ({ page, consoleErrors }) => {
+  await openLab(page, QUERY);
+  await expect(page.locator('#editor')).toBeVisible();
+  await expect(page.locator('#editor .tab.active')).toContainText('triplanar.glsl');
+  const v0 = await version(page);
+  const before = await captureCanvas(page);
+  const line = await page.locator('#editor .cm-line').evaluateAll((ls) => ls.findIndex((l) => l.textContent?.includes('fragColor = sceneColor(h, albedo);')) + 1);
+  expect(line).toBeGreaterThan(0);
+  await typeAtEndOfLine(page, line, ' fragColor.rgb = fragColor.bgr;');
+  await expect.poll(() => version(page)).toBeGreaterThan(v0);
+  await page.evaluate(() => window.lab?.set({}));
+  expect(meanAbsDiff(before, await captureCanvas(page))).toBeGreaterThan(1);
+  expect(await page.evaluate(() => window.lab?.state().time)).toBe(2); // time not reset
+
+  // an error: marked in the editor at that line, listed in the overlay, last good program stays
+  const good = await captureCanvas(page);
+  await typeAtEndOfLine(page, line, ' nope;');
+  await page.keyboard.press('Control+Enter');
+  await expect(page.locator('#errors')).toContainText(`techniques/triplanar.glsl:${line}`);
+  await expect(page.locator('#editor .cm-lintRange-error')).toHaveCount(1);
+  const marked = await page.locator('#editor .cm-line').evaluateAll((ls) => ls.findIndex((l) => l.querySelector('.cm-lintRange-error')) + 1);
+  expect(marked).toBe(line);
+  await page.evaluate(() => window.lab?.set({}));
+  expect(meanAbsDiff(good, await captureCanvas(page))).toBe(0);
+  for (let i = 0; i < ' nope;'.length; i++) await page.keyboard.press('Backspace');
+  await page.keyboard.press('Control+Enter');
+  await expect(page.locator('#errors')).toBeHidden();
+  expect(consoleErrors).toEqual([]);
+});
+
+test('edits survive a reload, are marked, and "revert to file" restores the shipped version', async ({ page, consoleErrors }) => {
+  await openLab(page, QUERY);
+  const shipped = await captureCanvas(page);
+  const line = await page.locator('#editor .cm-line').evaluateAll((ls) => ls.findIndex((l) => l.textContent?.includes('fragColor = sceneColor(h, albedo);')) + 1);
+  const v0 = await version(page);
+  await typeAtEndOfLine(page, line, ' fragColor.rgb *= 0.5;');
+  await expect.poll(() => version(page)).toBeGreaterThan(v0);
+  await page.evaluate(() => window.lab?.set({}));
+  const edited = await captureCanvas(page);
+  expect(meanAbsDiff(shipped, edited)).toBeGreaterThan(5);
+
+  await page.reload();
+  await page.evaluate(() => window.lab?.ready);
+  await expect(page.locator('#editor .tab.active')).toContainText('●');
+  await expect(page.locator('#editor .cm-content')).toContainText('fragColor.rgb *= 0.5;');
+  expect(meanAbsDiff(edited, await captureCanvas(page))).toBe(0);
+
+  await page.getByRole('button', { name: 'revert to file' }).click();
+  await expect(page.locator('#editor .tab.active')).not.toContainText('●');
+  await page.evaluate(() => window.lab?.set({}));
+  expect(meanAbsDiff(shipped, await captureCanvas(page))).toBe(0);
+  await page.reload();
+  await page.evaluate(() => window.lab?.ready);
+  expect(meanAbsDiff(shipped, await captureCanvas(page))).toBe(0);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('a library file opens in its own tab and its edits apply', async ({ page, consoleErrors }) => {
+  await openLab(page, QUERY);
+  await page.locator('#editor .tab', { hasText: 'sample/triplanar.glsl' }).click();
+  await expect(page.locator('#editor .bar .path')).toHaveText('lib/sample/triplanar.glsl');
+  const before = await captureCanvas(page);
+  const v0 = await version(page);
+  const line = await page.locator('#editor .cm-line').evaluateAll((ls) => ls.findIndex((l) => l.textContent?.includes('g_weights = w;')) + 1);
+  await typeAtEndOfLine(page, line, ' w = vec3(1.0, 0.0, 0.0);');
+  await expect.poll(() => version(page)).toBeGreaterThan(v0);
+  await page.evaluate(() => window.lab?.set({}));
+  expect(meanAbsDiff(before, await captureCanvas(page))).toBeGreaterThan(1);
+  await expect(page.locator('#editor .tab', { hasText: 'sample/triplanar.glsl' })).toContainText('●');
+  expect(consoleErrors).toEqual([]);
+});
+
+test('a share link carries technique, parameters, time and the edited code', async ({ page, browser, consoleErrors }) => {
+  await openLab(page, QUERY);
+  await page.evaluate(() => window.lab?.set({ params: { k: 3, yaw: 70 }, time: 5 }));
+  const line = await page.locator('#editor .cm-line').evaluateAll((ls) => ls.findIndex((l) => l.textContent?.includes('fragColor = sceneColor(h, albedo);')) + 1);
+  const v0 = await version(page);
+  await typeAtEndOfLine(page, line, ' fragColor.rgb = fragColor.gbr;');
+  await expect.poll(() => version(page)).toBeGreaterThan(v0);
+  await page.evaluate(() => window.lab?.set({}));
+  const image = await captureCanvas(page);
+  const state = await page.evaluate(() => window.lab?.state());
+  const url = await page.evaluate(() => window.lab?.shareLink() ?? '');
+  expect(url).toMatch(/#src=/);
+
+  const fresh = await browser.newContext({ viewport: { width: 1400, height: 800 } }); // empty storage
+  const other = await fresh.newPage();
+  await other.goto(url);
+  await other.waitForFunction(() => window.lab !== undefined);
+  await other.evaluate(() => window.lab?.ready);
+  expect(await other.evaluate(() => window.lab?.state())).toEqual(state);
+  expect(meanAbsDiff(image, await captureCanvas(other))).toBe(0);
+  await expectRendered(other);
+  await fresh.close();
+
+  // a damaged link: a clear message, the shipped shaders run
+  const broken = await browser.newContext();
+  const b = await broken.newPage();
+  await b.goto(`${url.split('#')[0]}#src=AAAAbroken`);
+  await b.waitForFunction(() => window.lab !== undefined);
+  await b.evaluate(() => window.lab?.ready);
+  await expect(b.locator('#warnings')).toContainText('damaged');
+  await expectRendered(b);
+  await broken.close();
+  expect(consoleErrors).toEqual([]);
+});
