@@ -35,6 +35,8 @@ export interface CanvasStats {
   height: number;
   mean: number;
   std: number;
+  /** Largest standard deviation of one colour channel: an image can vary in hue at equal luminance. */
+  channelStd: number;
   webgl2: boolean;
 }
 
@@ -46,16 +48,24 @@ export async function canvasStats(page: Page): Promise<CanvasStats> {
     const { width, height, data } = lab.pixels();
     let s = 0;
     let s2 = 0;
+    const c = [0, 0, 0];
+    const c2 = [0, 0, 0];
     const n = width * height;
     for (let i = 0; i < data.length; i += 4) {
       const y = 0.2126 * (data[i] ?? 0) + 0.7152 * (data[i + 1] ?? 0) + 0.0722 * (data[i + 2] ?? 0);
       s += y;
       s2 += y * y;
+      for (let k = 0; k < 3; k++) {
+        const v = data[i + k] ?? 0;
+        c[k] = (c[k] ?? 0) + v;
+        c2[k] = (c2[k] ?? 0) + v * v;
+      }
     }
+    const channelStd = Math.max(...c.map((m, k) => Math.sqrt(Math.max((c2[k] ?? 0) / n - (m / n) ** 2, 0))));
     const mean = s / n;
     const canvas = document.getElementById('view') as HTMLCanvasElement;
     const ctx = canvas.getContext('webgl2');
-    return { width, height, mean, std: Math.sqrt(Math.max(s2 / n - mean * mean, 0)), webgl2: ctx instanceof WebGL2RenderingContext };
+    return { width, height, mean, std: Math.sqrt(Math.max(s2 / n - mean * mean, 0)), channelStd, webgl2: ctx instanceof WebGL2RenderingContext };
   });
 }
 
@@ -74,7 +84,9 @@ export function meanAbsDiff(a: readonly number[], b: readonly number[]): number 
 export async function expectRendered(page: Page): Promise<CanvasStats> {
   const s = await canvasStats(page);
   expect(s.webgl2, 'WebGL2 context').toBe(true);
-  expect(s.std, `canvas is flat (luminance std ${s.std.toFixed(2)})`).toBeGreaterThan(8);
+  // flat in luminance AND in every channel: a uniform fetch heatmap next to the sky differs in hue only
+  const flat = `canvas is flat (luminance std ${s.std.toFixed(2)}, largest channel std ${s.channelStd.toFixed(2)})`;
+  expect(Math.max(s.std, s.channelStd), flat).toBeGreaterThan(8);
   expect(await page.evaluate(() => window.lab?.errors() ?? ['no lab'])).toEqual([]);
   return s;
 }

@@ -3,7 +3,7 @@
 // pixels each derivative method gets wrong. Numbers go into the assertion messages and the log.
 import type { Page } from '@playwright/test';
 import { MAPPING } from '../src/registry/mapping';
-import { SMALL, expect, expectRendered, openLab, test } from './fixtures';
+import { CANVAS_ONLY, SMALL, expect, expectRendered, openLab, test } from './fixtures';
 import {
   type Mask,
   type Rgba,
@@ -89,18 +89,28 @@ test('biplanar at the default k equals one planar textureGrad fetch on axis-alig
     expect(await page.evaluate(() => window.lab?.state().params.k)).toBe(8);
     const bip = await canvas(page);
     const ref = await probe(page, 'planar-reference');
-    const aligned = maskOf(channel(await probe(page, 'scene-axes'), 2), (v) => v > 127);
+    const ax = await probe(page, 'scene-axes');
+    const aligned = maskOf(channel(ax, 2), (v) => v > 127);
+    const major = Uint8Array.from(channel(ax, 0), (v) => Math.floor(v / 3));
+    const perAxis = [0, 0, 0];
     let maxIn = 0;
     let diffOut = 0;
     for (let i = 0; i < aligned.length; i++) {
       const d = pixelDiff(bip, ref, i);
-      if (aligned[i]) maxIn = Math.max(maxIn, d);
-      else if (d > 2) diffOut++;
+      if (aligned[i]) {
+        maxIn = Math.max(maxIn, d);
+        const a = major[i] ?? 0;
+        perAxis[a] = (perAxis[a] ?? 0) + 1;
+      } else if (d > 2) diffOut++;
     }
     const n = count(aligned);
-    const msg = `camera=${camera}: ${n} axis-aligned pixels, largest channel difference there ${maxIn}; elsewhere ${diffOut} of ${aligned.length - n} pixels differ (> 2): the blend regions`;
+    const msg =
+      `camera=${camera}: ${n} axis-aligned pixels (x ${perAxis[0]}, y ${perAxis[1]}, z ${perAxis[2]} faces), largest channel difference there ${maxIn}; ` +
+      `elsewhere ${diffOut} of ${aligned.length - n} pixels differ (> 2): the blend regions`;
     log(`biplanar vs planar reference, ${msg}`);
     expect(n, msg).toBeGreaterThan(camera === 'orbit' ? 40_000 : 3_000);
+    // the box's x and z faces too, not only the ground's y plane
+    if (camera === 'orbit') for (const c of perAxis) expect(c, msg).toBeGreaterThan(1_000);
     expect(maxIn, msg).toBe(0);
   }
   expect(consoleErrors).toEqual([]);
@@ -244,6 +254,24 @@ test('ray-differentials: analytic gets markedly fewer silhouette pixels wrong th
   expect(r('hardware').near, msg).toBeGreaterThan(300);
   expect(r('analytic').near * 4, msg).toBeLessThan(r('hardware').near);
   expect(r('quad').near * 2, msg).toBeLessThan(r('hardware').near);
+
+  // grazing: the camera almost level with the ground, so dot(rdx, nor) is near 0 toward the horizon
+  await set(page, 'ray-differentials', { pitch: 2, dist: 14 });
+  const gref = await probe(page, 'ray-differentials-reference');
+  const gvalid = maskOf(channel(await probe(page, 'ray-differentials-reference', { out: 'valid' }), 0), (v) => v > 127);
+  const gid = (await axes(page)).id;
+  const gnear = and(dilate(edgeMask(gid, width, height), width, height, 1), maskOf(gid, (v) => v > 0));
+  const gall = and(maskOf(gid, (v) => v > 0), gvalid);
+  const grazing: string[] = [];
+  for (const derivatives of ['hardware', 'quad', 'analytic']) {
+    await set(page, 'ray-differentials', { derivatives });
+    const wrong = and(levelMismatch(await canvas(page), gref, 1), gall);
+    const f = await page.evaluate(() => window.lab?.fetches());
+    grazing.push(`${derivatives} ${count(and(wrong, gnear))} near / ${count(wrong)} of ${count(gall)} (nonFinite ${f?.nonFinite})`);
+    expect(f?.nonFinite, `grazing, ${derivatives}`).toBe(0);
+    if (derivatives === 'analytic') expect(count(and(wrong, not(gnear))), `grazing: ${grazing.join(', ')}`).toBeLessThan(0.005 * count(gall));
+  }
+  log(`ray-differentials grazing (pitch 2, dist 14), level > 1 off the reference: ${grazing.join(', ')}`);
   expect(consoleErrors).toEqual([]);
 });
 
@@ -280,14 +308,15 @@ test('bad k, view, derivatives and choices from the URL or the console are clamp
   expect(consoleErrors).toEqual([]);
 });
 
-test('the comparisons that matter, as baselines: the seam and its fix, hardware vs analytic', async ({ page, consoleErrors }) => {
+test('baselines of the comparisons that matter: the seam fixed, hardware derivatives, the gradients fetch view', async ({ page, consoleErrors }) => {
   for (const [name, query] of [
     ['gradients-grad-mip', 'technique=gradients&lookup=grad&view=mip'],
     ['ray-differentials-hardware-mip', 'technique=ray-differentials&compare=off&derivatives=hardware&view=mip'],
+    ['gradients-fetches-orbit', 'technique=gradients&camera=orbit&view=fetches'],
   ] as const) {
     await openLab(page, `${query}&t=2&${SMALL}`);
     await expectRendered(page);
-    await expect(page.locator('#view')).toHaveScreenshot(`${name}.png`);
+    await expect(page.locator('#view')).toHaveScreenshot(`${name}.png`, { stylePath: CANVAS_ONLY });
   }
   expect(consoleErrors).toEqual([]);
 });

@@ -1,6 +1,7 @@
-// Gradient propagation: biplanar mapping looked up with texture() (implicit derivatives of the plane
-// coordinate, which jumps where the projection axis flips: one-pixel mip seams) or with textureGrad()
-// and the derivatives of the continuous position, swizzled per plane (no seam).
+// Gradient propagation: biplanar mapping looked up with plain texture lookups, whose implicit
+// derivatives are those of the plane coordinate, which jumps where the projection axis flips
+// (one-pixel mip seams), or with textureGrad and the derivatives of the continuous position,
+// swizzled per plane (no seam).
 // Source: Inigo Quilez, https://iquilezles.org/articles/biplanar (the textureGrad note)
 // Parameters: lookup (texture | grad), k, scale, derivatives (grad only), view; camera=seam frames
 // the sphere where three axis-switch lines meet. view=mip shows the seam as a line of coarse levels.
@@ -15,7 +16,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     Footprint f = sceneFootprint(h, fragCoord);
     vec3 p = h.pos * u_scale;
     vec3 albedo;
-    // u_lookup is a uniform, so either branch is uniform control flow, as texture() needs
+    // u_lookup is a uniform, so either branch is uniform control flow, as implicit derivatives need
     if (u_lookup == LOOKUP_TEXTURE) albedo = sampleBiplanarTexture(iChannel0, p, h.nor, u_k).rgb;
     else albedo = sampleBiplanar(iChannel0, p, h.nor, f.dpdx * u_scale, f.dpdy * u_scale, u_k).rgb;
     fragColor = sceneColor(h, albedo);

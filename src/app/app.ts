@@ -203,7 +203,9 @@ export class App {
     for (let i = 0; i < CHANNELS; i++) {
       let tex = this.channels.resolve(i, params[`ch${i}`] as string | undefined);
       res.push(tex?.width ?? 0, tex?.height ?? 0, 1);
-      if (tex && params.view === 'mip') tex = this.channels.mipStandIn(tex);
+      // the mip view shows the level chosen for the material (iChannel0); data channels such as the
+      // virtual pattern's index texture keep their real content
+      if (tex && i === 0 && params.view === 'mip') tex = this.channels.mipStandIn(tex);
       channels.push(tex ? { texture: tex.texture, sampler } : undefined);
     }
     uniforms.iChannelResolution = res;

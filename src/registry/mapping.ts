@@ -72,6 +72,9 @@ export const MAPPING: readonly Technique[] = [
     summary: 'Biplanar mapping with texture() (mip seams where the axis flips) or textureGrad() of the continuous position (none): 2 fetches.',
     fetches: 2,
     params: offer(withScene([lookup, k], VIEWS, [channelParam(0, 'uv-checker')]), 'camera', SEAM_CAMERAS, 'seam'),
+    // fetches: 2 on every pixel of the sky-less seam view, a flat image by design; mapping.spec
+    // counts it exactly and screenshots it with the orbit camera
+    baselineViews: ['shaded', 'mip', 'weights'],
   },
   {
     slug: 'ray-differentials',

@@ -94,6 +94,9 @@ export const TILING: readonly Technique[] = [
     summary: 'The baseline: one textureGrad fetch with REPEAT, the tile grid in plain view.',
     fetches: 1,
     params: withScene([], ['shaded', 'mip', 'fetches'], stones),
+    // its fetches view is one dark heat colour (1 fetch) next to the dimmed sky: too flat for the
+    // generic "not flat" check; the count itself is checked through lab.fetches() in tiling.spec
+    baselineViews: ['shaded', 'mip'],
   },
   {
     slug: 'tiling-offset',
