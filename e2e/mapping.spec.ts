@@ -231,7 +231,7 @@ function levelMismatch(a: Rgba, b: Rgba, tol: number): Mask {
 }
 
 test('ray-differentials: analytic gets markedly fewer silhouette pixels wrong than hardware (vs a supersampled reference)', async ({ page, consoleErrors }) => {
-  await openLab(page, `technique=ray-differentials&t=2&compare=off&view=mip&${SMALL}`);
+  await openLab(page, `technique=ray-differentials&t=2&left=same&view=mip&${SMALL}`);
   await expectRendered(page);
   const ref = await probe(page, 'ray-differentials-reference');
   const valid = maskOf(channel(await probe(page, 'ray-differentials-reference', { out: 'valid' }), 0), (v) => v > 127);
@@ -281,17 +281,17 @@ test('bad k, view, derivatives and choices from the URL or the console are clamp
   const warnings = page.locator('#warnings');
   await expect(warnings).toBeVisible();
   await expect(warnings).toContainText('k: 500 is outside 1..128; clamped to 128');
-  await expect(warnings).toContainText('view: "sideways" is not one of shaded | mip | fetches | weights; using "shaded"');
+  await expect(warnings).toContainText(/view: "sideways" is not one of shaded \| mip \| fetches \| weights.*; using "shaded"/);
   await expect(warnings).toContainText('derivatives: "magic" is not one of hardware | quad | analytic; using "analytic"');
   await expect(warnings).toContainText('camera: "nowhere"');
   expect(await page.evaluate(() => window.lab?.state().params)).toMatchObject({ k: 128, view: 'shaded', derivatives: 'analytic', camera: 'orbit' });
 
   // the seam preset exists only where there is an axis switch to frame
-  await openLab(page, `technique=ray-differentials&t=2&camera=seam&compare=both&mapping=cubic&${SMALL}`);
+  await openLab(page, `technique=ray-differentials&t=2&camera=seam&left=both&mapping=cubic&${SMALL}`);
   await expect(warnings).toContainText('camera: "seam" is not one of orbit | top');
-  await expect(warnings).toContainText('compare: "both"');
+  await expect(warnings).toContainText('left: "both" is not one of hardware | same; using "hardware"');
   await expect(warnings).toContainText('mapping: "cubic"');
-  expect(await page.evaluate(() => window.lab?.state().params)).toMatchObject({ camera: 'orbit', compare: 'split', mapping: 'biplanar' });
+  expect(await page.evaluate(() => window.lab?.state().params)).toMatchObject({ camera: 'orbit', left: 'hardware', mapping: 'biplanar' });
 
   // the console: lab.set validates the same way
   await openLab(page, `technique=gradients&t=2&${SMALL}`);
@@ -311,7 +311,7 @@ test('bad k, view, derivatives and choices from the URL or the console are clamp
 test('baselines of the comparisons that matter: the seam fixed, hardware derivatives, the gradients fetch view', async ({ page, consoleErrors }) => {
   for (const [name, query] of [
     ['gradients-grad-mip', 'technique=gradients&lookup=grad&view=mip'],
-    ['ray-differentials-hardware-mip', 'technique=ray-differentials&compare=off&derivatives=hardware&view=mip'],
+    ['ray-differentials-hardware-mip', 'technique=ray-differentials&left=same&derivatives=hardware&view=mip'],
     ['gradients-fetches-orbit', 'technique=gradients&camera=orbit&view=fetches'],
   ] as const) {
     await openLab(page, `${query}&t=2&${SMALL}`);

@@ -13,6 +13,9 @@ import { startHud } from './gui/hud';
 import { showLegend } from './gui/legend';
 import { showErrors, showFatal, showWarnings } from './gui/messages';
 import { createPanel } from './gui/panel';
+import { createSplitOverlay } from './gui/ab-split';
+import { showMeasurement } from './gui/measure-panel';
+import { measure } from './app/measure';
 import { DEFAULT_TECHNIQUE, allTechniques } from './techniques';
 
 declare global {
@@ -58,6 +61,8 @@ function main(): void {
     canvas.style.width = `${state.size.width}px`;
     canvas.style.height = `${state.size.height}px`;
   }
+  if (state.compare) app.setCompare(state.compare);
+  if (state.split !== undefined) app.compositor.split = state.split;
   for (const w of warnings) app.warn(w);
 
   const fileInput = document.createElement('input');
@@ -124,7 +129,16 @@ function main(): void {
     copyShadertoyCode: () => void copyText('Shadertoy code (paste into a new shader’s Image tab)', exportCurrent(app).code),
     downloadShadertoyJson: () => download(`${app.tech.slug}.shadertoy.json`, exportCurrent(app).json),
     openImport: () => openImportDialog(importText),
+    measure: () => {
+      const el = byId('measure');
+      showMeasurement(el, 'measuring… (GPU timing, then the reference image strip by strip)');
+      measure(app).then(
+        (m) => showMeasurement(el, m),
+        (e: Error) => showMeasurement(el, `Measure: ${e.message}`),
+      );
+    },
   });
+  const updateSplit = createSplitOverlay(byId('viewport'), canvas, app);
   const urlChanged = syncUrl(app);
   const legend = byId('legend');
   const refreshLegend = (): void =>
@@ -147,6 +161,7 @@ function main(): void {
   app.events.state = () => {
     urlChanged();
     refreshLegend();
+    updateSplit();
   };
 
   window.addEventListener('keydown', (e) => {

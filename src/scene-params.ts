@@ -3,7 +3,8 @@
 import type { ChoiceParam, FloatParam } from './params';
 
 /** Every debug view any technique has; the order fixes the VIEW_* codes in GLSL. */
-export const VIEW_DOMAIN = ['shaded', 'mip', 'fetches', 'weights', 'cells', 'index'] as const;
+// 'diff' is composed by the app from an A/B pair (compare=<slug>); shaders never see its code.
+export const VIEW_DOMAIN = ['shaded', 'mip', 'fetches', 'weights', 'cells', 'index', 'diff'] as const;
 export type ViewName = (typeof VIEW_DOMAIN)[number];
 
 export const viewParam = (options: readonly ViewName[]): ChoiceParam => ({
@@ -98,5 +99,42 @@ export const res: FloatParam = {
   help: 'render resolution relative to the canvas size in device pixels (ignored with size=WxH)',
 };
 
+export const quality: ChoiceParam = {
+  kind: 'choice',
+  group: 'view',
+  name: 'quality',
+  label: 'quality',
+  options: ['normal', 'reference'],
+  default: 'normal',
+  uniform: false,
+  help: 'reference: the average of N x N sub-pixel rays per pixel, every fetch at the finest mip level (slow; renders in strips)',
+};
+
+export const samples: FloatParam = {
+  kind: 'float',
+  group: 'view',
+  name: 'samples',
+  label: 'reference N (N×N rays)',
+  min: 1,
+  max: 16,
+  step: 1,
+  default: 8,
+  uniform: false,
+};
+
+export const diffGain: FloatParam = {
+  kind: 'float',
+  group: 'view',
+  name: 'gain',
+  label: 'diff gain',
+  min: 1,
+  max: 64,
+  step: 1,
+  default: 8,
+  uniform: false,
+  help: 'view=diff shows |A − B| × gain as a heatmap',
+};
+
 export const sceneParams = [camera, yaw, pitch, dist, scale, derivatives] as const;
+export const measureParams = [quality, samples, diffGain] as const;
 export const samplerParams = [filter, aniso, res] as const;

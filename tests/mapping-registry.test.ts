@@ -30,7 +30,8 @@ describe('mapping registry', () => {
     expect(options('gradients', 'lookup')).toEqual(['texture', 'grad']);
     expect(options('ray-differentials', 'derivatives')).toEqual(['hardware', 'quad', 'analytic']);
     expect(options('ray-differentials', 'mapping')).toEqual(['biplanar', 'triplanar']);
-    for (const t of MAPPING) expect(options(t.slug, 'view'), t.slug).toEqual(['shaded', 'mip', 'fetches', 'weights']);
+    for (const t of MAPPING) expect(options(t.slug, 'view'), t.slug).toEqual(expect.arrayContaining(['shaded', 'mip', 'fetches', 'weights']));
+    expect(options('ray-differentials', 'left')).toEqual(['hardware', 'same']);
   });
   it('offers the seam camera where an axis switch is there to frame, and frames it for gradients', () => {
     for (const s of ['triplanar', 'biplanar', 'gradients']) expect(options(s, 'camera'), s).toContain('seam');

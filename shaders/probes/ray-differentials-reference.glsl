@@ -3,7 +3,7 @@
 // pixel either side (in x, then in y), refined onto the surface and differenced where both land on
 // the pixel's own surface; one-sided at an edge; an eighth of a pixel for a thin pole. A supersampled
 // finite difference of the actual surface, independent of dFdx and of the tangent-plane formula.
-// Parameters: those of ray-differentials (compare ignored), plus out: image (use view=mip) | valid
+// Parameters: those of ray-differentials (left ignored), plus out: image (use view=mip) | valid
 // (white where both footprint axes could be measured).
 // Cost: 9 to 17 ray marches per pixel; a probe, not for real time.
 #include "../lib/scene/trace.glsl"

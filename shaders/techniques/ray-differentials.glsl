@@ -4,7 +4,7 @@
 // y+1 from the camera, intersected with the tangent plane at the hit ("analytic"; "quad" is the
 // seed's per-quad rd + dFdx(rd)), give the footprint of the pixel's own surface.
 // Source: Inigo Quilez, https://iquilezles.org/articles/filteringrm
-// Parameters: derivatives, compare (split: the left half always hardware), mapping (objects), k,
+// Parameters: derivatives, left (hardware: the left half always hardware), mapping (objects), k,
 // scale, view (mip shows the wrong levels as coloured outlines).
 // Cost: 1 fetch on the ground (planar), 2 (biplanar) or 3 (triplanar) on the objects.
 #include "../lib/scene/footprint.glsl"
@@ -15,13 +15,14 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord); // every pixel, before any branch
     vec3 hwx = dFdx(h.pos), hwy = dFdy(h.pos);
-    // split: the left half shows what hardware derivatives do to the same frame (an even column,
-    // so no 2x2 quad straddles the split)
+    // left=hardware: the left half shows what hardware derivatives do to the same frame (split at an
+    // even column, so no 2x2 quad straddles it)
+    bool halves = u_left == LEFT_HARDWARE;
     float split = 2.0 * floor(0.25 * iResolution.x);
-    bool left = u_compare == COMPARE_SPLIT && fragCoord.x < split;
+    bool left = halves && fragCoord.x < split;
     vec3 dx = left ? hwx : f.dpdx, dy = left ? hwy : f.dpdy;
     vec3 albedo = sampleScene(iChannel0, h.id, h.pos * u_scale, h.nor, dx * u_scale, dy * u_scale,
                               u_k, u_mapping == MAPPING_TRIPLANAR).rgb;
     fragColor = sceneColor(h, albedo);
-    if (u_compare == COMPARE_SPLIT && abs(fragCoord.x - split) < 1.0 && u_probe == 0) fragColor.rgb = vec3(1.0, 0.85, 0.1); // divider
+    if (halves && abs(fragCoord.x - split) < 1.0 && u_probe == 0) fragColor.rgb = vec3(1.0, 0.85, 0.1); // divider
 }

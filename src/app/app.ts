@@ -10,6 +10,7 @@ import { SHADERS_EVENT } from '../shaders/sources';
 import { DEFAULT_TECHNIQUE, TECHNIQUES, type Technique, findTechnique } from '../techniques';
 import { CHANNELS, Channels } from './channels';
 import { Clock } from './clock';
+import { Compositor } from './compositor';
 import { Mouse, type OrbitDelta } from './mouse';
 import { Programs } from './programs';
 import type { Size } from './url-state';
@@ -47,10 +48,12 @@ export class App {
   readonly events: AppEvents = {};
   /** Milliseconds of JS work in the last frames' callbacks, excluding the draw submission. */
   readonly cpuMs: number[] = [];
-  private readonly drawer: Drawer;
+  readonly drawer: Drawer;
+  readonly compositor: Compositor;
   private readonly samplers: SamplerCache;
   private readonly mouse: Mouse;
   private dirty = true;
+  private compositorErrors = '[]';
   private afterFrame: (() => void)[] = [];
   private firstFrame: (() => void) | undefined;
   readonly ready: Promise<void>;
@@ -65,6 +68,7 @@ export class App {
     this.programs = new Programs(gl);
     this.channels = new Channels(gl, (m) => this.warn(m));
     this.drawer = new Drawer(gl);
+    this.compositor = new Compositor(this);
     this.samplers = new SamplerCache(gl);
     this.mouse = new Mouse(canvas, (d) => this.orbit(d));
     this.ready = new Promise((resolve) => (this.firstFrame = resolve));
@@ -106,6 +110,31 @@ export class App {
     return true;
   }
 
+  /** Show technique B beside the current one (undefined or 'none': no comparison). */
+  setCompare(slug: string | undefined): boolean {
+    if (slug === undefined || slug === '' || slug === 'none') {
+      this.compositor.compare = undefined;
+    } else {
+      const t = findTechnique(slug);
+      if (!t) {
+        this.warn(`compare: "${slug}" does not exist; showing ${this.tech.slug} alone`);
+        this.compositor.compare = undefined;
+        this.changed();
+        return false;
+      }
+      this.compositor.compare = t;
+    }
+    this.changed();
+    return true;
+  }
+
+  setSplit(v: unknown): void {
+    const n = Number(v);
+    if (!Number.isFinite(n) || n < 0 || n > 1) this.warn(`split: "${String(v)}" must be between 0 and 1; keeping ${this.compositor.split}`);
+    else this.compositor.split = n;
+    this.changed();
+  }
+
   /** Validated parameter update from any source; unknown names and bad values warn. */
   setParams(values: Record<string, unknown>): void {
     for (const [name, raw] of Object.entries(values)) {
@@ -133,7 +162,7 @@ export class App {
   }
 
   errors(): SourceError[] {
-    return [...this.programs.errors, ...this.appErrors];
+    return [...this.programs.errors, ...this.compositor.errors, ...this.appErrors];
   }
 
   private reloadSources(next: ReadonlyMap<string, string>): void {
@@ -193,6 +222,7 @@ export class App {
       iSampleRate: 44100,
       iChannelTime: [this.clock.time, this.clock.time, this.clock.time, this.clock.time],
       u_probe: 0,
+      u_footprint: 1,
     };
     for (const p of tech.params) {
       if (isUniform(p)) uniforms[uniformName(p)] = uniformValue(p, params[p.name] ?? p.default);
@@ -231,13 +261,17 @@ export class App {
       this.clock.tick(now);
       this.resize();
       if (!this.dirty && this.clock.paused) return;
-      const call = this.drawCall();
-      if (!call) return;
-      const waiting = this.channels.pending(); // after drawCall(), which starts any new loads
+      if (!this.programs.current) return;
       const d0 = performance.now();
-      this.drawer.draw(call);
+      const complete = this.compositor.draw();
       drawMs = performance.now() - d0;
-      this.dirty = false;
+      const waiting = this.channels.pending(); // after drawing, which starts any new loads
+      this.dirty = !complete; // a progressive reference keeps drawing until it is complete
+      const sig = JSON.stringify(this.compositor.errors);
+      if (sig !== this.compositorErrors) {
+        this.compositorErrors = sig;
+        this.events.messages?.();
+      }
       if (waiting) {
         // promises wait for the textures; their arrival redraws
         void this.channels.settled().then(() => this.invalidate());

@@ -16,6 +16,8 @@ export class Channels {
   /** An image the user loaded into a channel overrides the named texture there. */
   readonly userFiles: (GpuTexture | undefined)[] = [];
   private readonly failed = new Set<string>();
+  /** Increments whenever a channel's content can have changed (a load finished, a user file). */
+  generation = 0;
 
   /** `onFailure` gets a message for the page when a shipped texture fails to load or decode. */
   constructor(
@@ -53,6 +55,7 @@ export class Channels {
       const tex = uploadImage(this.gl, img, url);
       img.close();
       this.named.set(name, tex);
+      this.generation++;
       return tex;
     } catch (e) {
       this.failed.add(name);
@@ -69,6 +72,7 @@ export class Channels {
     const old = this.userFiles[channel];
     if (old) this.gl.deleteTexture(old.texture);
     this.userFiles[channel] = tex;
+    this.generation++;
     return tex;
   }
 
@@ -76,6 +80,7 @@ export class Channels {
     const old = this.userFiles[channel];
     if (old) this.gl.deleteTexture(old.texture);
     this.userFiles[channel] = undefined;
+    this.generation++;
   }
 
   /** What channel `i` shows for the texture name its parameter holds. */

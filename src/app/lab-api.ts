@@ -5,6 +5,7 @@ import { allTechniques } from '../techniques';
 import { type Periodicity, luminance, periodicity, tilePeriodPx } from '../metrics/periodicity';
 import type { ShadertoyExport } from '../shadertoy/export';
 import type { App } from './app';
+import { type FetchStats, type MeasureOptions, type Measurement, fetchStats, measure, referencePixels } from './measure';
 import { type ProbeResult, renderProbe } from './probes';
 import { shareLink } from './share-link';
 import { exportCurrent, importInto } from './shadertoy-io';
@@ -16,6 +17,9 @@ export interface LabState {
   time: number;
   paused: boolean;
   size: Size | { width: number; height: number };
+  /** Technique B of the A/B split, or null. */
+  compare: string | null;
+  split: number;
 }
 
 export interface LabSet {
@@ -23,16 +27,11 @@ export interface LabSet {
   params?: Record<string, unknown>;
   time?: number;
   paused?: boolean;
+  /** Technique B of the A/B split; null or 'none' ends the comparison. */
+  compare?: string | null;
+  split?: number;
 }
 
-export interface FetchStats {
-  mean: number;
-  max: number;
-  /** Number of textured (non-sky) pixels the statistics cover. */
-  pixels: number;
-  /** Textured pixels whose sampled albedo is NaN or Inf (0 is the only right answer). */
-  nonFinite: number;
-}
 
 export interface Lab {
   ready: Promise<void>;
@@ -58,6 +57,10 @@ export interface Lab {
    * camera=top, where that period is exact; warns otherwise.
    */
   periodicity(): Periodicity;
+  /** Fetches, GPU time, error against the reference (and A vs B) for the current view. */
+  measure(opts?: MeasureOptions): Promise<Measurement>;
+  /** The ground-truth reference image of the current state (N x N rays, finest mip), bottom-up rows. */
+  reference(): Promise<{ width: number; height: number; data: Uint8Array }>;
   /** The current technique as Shadertoy code, save-format JSON, and the channel bindings. */
   exportShadertoy(): ShadertoyExport;
   /** Import Shadertoy code or JSON as a new technique; resolves with its slug after its first frame. */
@@ -77,6 +80,8 @@ export function createLab(app: App, renderer: string): Lab {
     time: app.clock.time,
     paused: app.clock.paused,
     size: app.size ?? { width: app.canvas.width, height: app.canvas.height },
+    compare: app.compositor.compare?.slug ?? null,
+    split: app.compositor.split,
   });
   return {
     ready: app.ready,
@@ -85,6 +90,8 @@ export function createLab(app: App, renderer: string): Lab {
     async set(s: LabSet): Promise<LabState> {
       if (s.technique !== undefined) app.setTechnique(String(s.technique));
       if (s.params) app.setParams(s.params);
+      if (s.compare !== undefined) app.setCompare(s.compare ?? undefined);
+      if (s.split !== undefined) app.setSplit(s.split);
       if (s.time !== undefined) {
         const t = Number(s.time);
         if (Number.isFinite(t) && t >= 0) app.clock.seek(t);
@@ -98,24 +105,7 @@ export function createLab(app: App, renderer: string): Lab {
     },
     errors: () => app.errors(),
     warnings: () => [...app.warnings],
-    fetches(): FetchStats {
-      const px = app.renderOffscreen({ u_probe: 1 });
-      let sum = 0;
-      let max = 0;
-      let n = 0;
-      let nonFinite = 0;
-      if (px) {
-        for (let i = 0; i < px.length; i += 4) {
-          if ((px[i + 1] ?? 0) < 128) continue; // sky: not textured
-          const c = px[i] ?? 0;
-          sum += c;
-          max = Math.max(max, c);
-          n++;
-          if ((px[i + 2] ?? 0) >= 128) nonFinite++;
-        }
-      }
-      return { mean: n ? sum / n : 0, max, pixels: n, nonFinite };
-    },
+    fetches: () => fetchStats(app),
     probe: (slug, params) => renderProbe(app, slug, params),
     pixels: () => ({ width: app.canvas.width, height: app.canvas.height, data: app.readCanvas() }),
     renderer: () => renderer,
@@ -129,6 +119,13 @@ export function createLab(app: App, renderer: string): Lab {
     },
     source: () => app.programs.current?.code ?? '',
     exportShadertoy: () => exportCurrent(app),
+    measure: (opts?: MeasureOptions) => measure(app, opts),
+    async reference() {
+      const info = app.programs.current?.info;
+      if (!info) throw new Error('no program');
+      const data = await referencePixels(app, { info, tech: app.tech, params: app.params }, Math.round(Number(app.params.samples ?? 8)));
+      return { width: app.canvas.width, height: app.canvas.height, data };
+    },
     importShadertoy: (text: string) => importInto(app, text),
     shareLink() {
       const r = shareLink(app);

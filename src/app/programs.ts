@@ -10,11 +10,17 @@ import type { SourceError } from '../shaders/includes';
 import { VERTEX_SHADER } from '../shaders/prelude';
 import type { Technique } from '../techniques';
 
-const CACHE_SIZE = 8;
+const CACHE_SIZE = 16; // A, B, their reference variants, probes, a few recent switches
 
 export interface BuiltProgram {
   info: twgl.ProgramInfo;
   slug: string;
+  code: string;
+}
+
+export interface Compiled {
+  info?: twgl.ProgramInfo;
+  errors: SourceError[];
   code: string;
 }
 
@@ -24,63 +30,52 @@ export class Programs {
   /** Increments on every successful swap (hot reload, technique switch). */
   version = 0;
   private readonly cache = new Map<string, twgl.ProgramInfo>();
+  /** Programs in use besides `current` (the B side, the reference): never evicted. */
+  pinned: ReadonlySet<twgl.ProgramInfo> = new Set();
 
   constructor(private readonly gl: GL) {}
 
   /** Build `tech` from `sources`; returns true when a new program now renders. */
   build(tech: Technique, sources: ReadonlyMap<string, string>): boolean {
-    const frag = buildFragment(tech.file, (p) => sources.get(p), tech.params, { before: tech.common ? [tech.common] : [], plain: tech.user });
-    if (frag.errors.length > 0) {
-      this.errors = frag.errors;
+    const r = this.compile(tech, sources);
+    if (!r.info) {
+      this.errors = r.errors;
       return false;
-    }
-    if (this.current?.code === frag.code) {
-      this.errors = [];
-      return false;
-    }
-    let info = this.cache.get(frag.code);
-    if (!info) {
-      const r = compileProgram(this.gl, VERTEX_SHADER, frag.code);
-      if (!r.ok) {
-        this.errors =
-          r.stage === 'fragment'
-            ? parseCompileLog(r.log, frag.files)
-            : [{ file: `<${r.stage}>`, line: 0, message: r.log.trim() }];
-        if (this.errors.length === 0) this.errors = [{ file: tech.file, line: 0, message: r.log.trim() || 'compile failed' }];
-        return false;
-      }
-      info = r.info;
-      this.remember(frag.code, info);
     }
     this.errors = [];
-    this.current = { info, slug: tech.slug, code: frag.code };
+    if (this.current?.code === r.code) return false;
+    this.current = { info: r.info, slug: tech.slug, code: r.code };
     this.version++;
     return true;
   }
 
   /**
-   * Compile `tech` WITHOUT making it current (lab.probe's hidden shaders): shares the cache, leaves
-   * `current`, `errors` and `version` alone, and returns the errors as data.
+   * Compile `tech` WITHOUT making it current (probes, the B side of a comparison, the reference):
+   * shares the cache, leaves `current`, `errors` and `version` alone, returns the errors as data.
    */
-  compile(tech: Technique, sources: ReadonlyMap<string, string>): { info?: twgl.ProgramInfo; errors: SourceError[] } {
-    const frag = buildFragment(tech.file, (p) => sources.get(p), tech.params, { before: tech.common ? [tech.common] : [], plain: tech.user });
-    if (frag.errors.length > 0) return { errors: frag.errors };
+  compile(tech: Technique, sources: ReadonlyMap<string, string>, opts: { reference?: boolean } = {}): Compiled {
+    const frag = buildFragment(tech.file, (p) => sources.get(p), tech.params, {
+      before: tech.common ? [tech.common] : [],
+      plain: tech.user,
+      reference: opts.reference,
+    });
+    if (frag.errors.length > 0) return { errors: frag.errors, code: frag.code };
     const hit = this.cache.get(frag.code);
-    if (hit) return { info: hit, errors: [] };
+    if (hit) return { info: hit, errors: [], code: frag.code };
     const r = compileProgram(this.gl, VERTEX_SHADER, frag.code);
     if (!r.ok) {
       const errors = r.stage === 'fragment' ? parseCompileLog(r.log, frag.files) : [];
-      return { errors: errors.length > 0 ? errors : [{ file: tech.file, line: 0, message: r.log.trim() || 'compile failed' }] };
+      return { errors: errors.length > 0 ? errors : [{ file: tech.file, line: 0, message: r.log.trim() || 'compile failed' }], code: frag.code };
     }
     this.remember(frag.code, r.info);
-    return { info: r.info, errors: [] };
+    return { info: r.info, errors: [], code: frag.code };
   }
 
   private remember(code: string, info: twgl.ProgramInfo): void {
     this.cache.set(code, info);
     while (this.cache.size > CACHE_SIZE) {
       const [oldest, old] = this.cache.entries().next().value as [string, twgl.ProgramInfo];
-      if (old === this.current?.info) {
+      if (old === this.current?.info || this.pinned.has(old)) {
         // never evict the running program: move it to the back instead
         this.cache.delete(oldest);
         this.cache.set(oldest, old);

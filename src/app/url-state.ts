@@ -15,6 +15,10 @@ export interface UrlState {
   time?: number;
   gui: boolean;
   size?: Size;
+  /** Technique B of an A/B comparison, validated by the app against the registry. */
+  compare?: string;
+  /** Divider position 0..1. */
+  split?: number;
 }
 
 export interface ParsedUrl {
@@ -22,7 +26,7 @@ export interface ParsedUrl {
   warnings: string[];
 }
 
-const RESERVED = new Set(['technique', 't', 'gui', 'size']);
+const RESERVED = new Set(['technique', 't', 'gui', 'size', 'compare', 'split']);
 export const MAX_SIZE = 4096;
 const clip = (s: string): string => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
 
@@ -66,6 +70,18 @@ export function parseUrl(search: string, registry: readonly Technique[], fallbac
     else warnings.push(`size: "${clip(size)}" is not WxH (1..${MAX_SIZE}); the canvas fills the window`);
   }
 
+  const compare = q.get('compare');
+  if (compare !== null && compare !== '' && compare !== 'none') {
+    if (registry.some((t) => t.slug === compare)) state.compare = compare;
+    else warnings.push(`compare: "${clip(compare)}" does not exist; showing ${slug} alone`);
+  }
+  const split = q.get('split');
+  if (split !== null) {
+    const n = Number(split);
+    if (split.trim() !== '' && n >= 0 && n <= 1) state.split = n;
+    else warnings.push(`split: "${clip(split)}" must be between 0 and 1; using 0.5`);
+  }
+
   for (const [key, value] of q) {
     if (RESERVED.has(key)) continue;
     const p = tech?.params.find((x) => x.name === key);
@@ -89,6 +105,8 @@ export function serializeUrl(state: UrlState, tech: Technique | undefined): stri
     const v = state.params[p.name];
     if (v !== undefined && v !== p.default) q.set(p.name, String(v));
   }
+  if (state.compare) q.set('compare', state.compare);
+  if (state.compare && state.split !== undefined && state.split !== 0.5) q.set('split', String(Number(state.split.toFixed(3))));
   if (!state.gui) q.set('gui', '0');
   if (state.size) q.set('size', `${state.size.width}x${state.size.height}`);
   return `?${q.toString()}`;

@@ -14,6 +14,8 @@ export function syncUrl(app: App): () => void {
         time: app.clock.paused ? app.clock.time : undefined,
         gui: app.gui,
         size: app.size,
+        compare: app.compositor.compare?.slug,
+        split: app.compositor.split,
       },
       findTechnique(app.tech.slug),
     );

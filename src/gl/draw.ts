@@ -20,15 +20,20 @@ export class Drawer {
   private readonly vao: WebGLVertexArrayObject;
   /** Sampler-uniform locations per program: looked up once (a lookup can stall on the GPU process). */
   private readonly samplerLocs = new WeakMap<WebGLProgram, (WebGLUniformLocation | null)[]>();
-  constructor(private readonly gl: GL) {
+  constructor(readonly gl: GL) {
     // attribute-less full-screen triangle (the vertex shader uses gl_VertexID)
     this.vao = gl.createVertexArray();
   }
 
-  draw(call: DrawCall, target: WebGLFramebuffer | null = null): void {
+  /** Draw into `target` (null: the canvas), only inside `scissor` [x, y, w, h] when given. */
+  draw(call: DrawCall, target: WebGLFramebuffer | null = null, scissor?: readonly [number, number, number, number]): void {
     const gl = this.gl;
     gl.bindFramebuffer(gl.FRAMEBUFFER, target);
     gl.viewport(0, 0, call.width, call.height);
+    if (scissor) {
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(...scissor);
+    }
     gl.useProgram(call.info.program);
     call.channels.forEach((c, unit) => {
       gl.activeTexture(gl.TEXTURE0 + unit);
@@ -48,6 +53,7 @@ export class Drawer {
     gl.bindVertexArray(this.vao);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindVertexArray(null);
+    if (scissor) gl.disable(gl.SCISSOR_TEST);
   }
 
   /** Render offscreen into an RGBA8 target of the same size and read it back. */

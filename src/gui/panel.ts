@@ -28,6 +28,7 @@ export interface PanelActions {
   copyShadertoyCode(): void;
   downloadShadertoyJson(): void;
   openImport(): void;
+  measure(): void;
 }
 
 export function createPanel(app: App, actions: PanelActions): Panel {
@@ -36,6 +37,26 @@ export function createPanel(app: App, actions: PanelActions): Panel {
   const options = (): Record<string, string> => Object.fromEntries(allTechniques().map((t) => [t.title, t.slug]));
   const onPick = (slug: string): void => void app.setTechnique(slug);
   let picker = gui.add(pick, 'technique', options()).name('technique').onChange(onPick).listen();
+
+  const cmp = gui.addFolder('Compare & measure');
+  const abView = {
+    get compare(): string {
+      return app.compositor.compare?.slug ?? 'none';
+    },
+    set compare(v: string) {
+      app.setCompare(v);
+    },
+    get split(): number {
+      return app.compositor.split;
+    },
+    set split(v: number) {
+      app.setSplit(v);
+    },
+  };
+  const compareOptions = (): Record<string, string> => ({ '— none —': 'none', ...options() });
+  let comparePicker = cmp.add(abView, 'compare', compareOptions()).name('compare with (B)').listen();
+  cmp.add(abView, 'split', 0, 1, 0.01).name('divider').listen();
+  cmp.add(actions, 'measure').name('Measure');
 
   const share = gui.addFolder('Code, share, Shadertoy');
   share.add(actions, 'toggleEditor').name('show / hide code editor');
@@ -87,6 +108,7 @@ export function createPanel(app: App, actions: PanelActions): Panel {
     for (const f of folders) f.destroy();
     folders = [];
     picker = picker.options(options()).name('technique').onChange(onPick).listen(); // imports add entries
+    comparePicker = comparePicker.options(compareOptions()).name('compare with (B)').listen();
     pick.technique = app.tech.slug;
     for (const [group, title] of FOLDERS) {
       const ps = app.tech.params.filter((p) => p.group === group);

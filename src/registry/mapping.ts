@@ -23,13 +23,13 @@ export const lookup: ChoiceParam = {
   help: 'texture: texture() with implicit derivatives, mip seams where the projection axis flips; grad: textureGrad with the derivatives of the continuous position, no seams',
 };
 
-export const compare: ChoiceParam = {
+export const left: ChoiceParam = {
   kind: 'choice',
-  name: 'compare',
-  label: 'compare',
-  options: ['split', 'off'],
-  default: 'split',
-  help: 'split: the left half always uses hardware dFdx(pos), the right half the chosen derivatives',
+  name: 'left',
+  label: 'left half',
+  options: ['hardware', 'same'],
+  default: 'hardware',
+  help: 'hardware: the left half always uses dFdx(pos), next to the chosen derivatives on the right; same: the whole frame uses the chosen derivatives',
 };
 
 export const mapping: ChoiceParam = {
@@ -83,6 +83,6 @@ export const MAPPING: readonly Technique[] = [
     source: 'https://iquilezles.org/articles/filteringrm',
     summary: 'Mip selection for a ray marcher: hardware dFdx(pos), per-quad rd + dFdx(rd), or analytic neighbour rays on the tangent plane; planar ground, tri/biplanar objects. 1 fetch on the ground, 2 on objects.',
     fetches: 2,
-    params: withScene([compare, mapping, k], VIEWS, [channelParam(0, 'stones')]),
+    params: withScene([left, mapping, k], VIEWS, [channelParam(0, 'stones')]),
   },
 ];

@@ -2,7 +2,7 @@
 // includes inlined (strings 1..N), then Shadertoy's main(). Pure string code.
 import type { Param } from '../params';
 import { type SourceError, type SourceLookup, resolveIncludes } from './includes';
-import { MAIN, buildPrelude } from './prelude';
+import { MAIN, MAIN_REFERENCE, buildPrelude } from './prelude';
 
 export const PRELUDE_FILE = '<prelude>';
 
@@ -19,10 +19,12 @@ export interface BuildOptions {
   before?: readonly string[];
   /** Shadertoy's header alone (imported shaders), without the app's own declarations. */
   plain?: boolean;
+  /** The supersampled ground-truth main() instead of Shadertoy's. */
+  reference?: boolean;
 }
 
 export function buildFragment(entry: string, lookup: SourceLookup, params: readonly Param[], opts: BuildOptions = {}): FragmentSource {
   const r = resolveIncludes(entry, lookup, 1, opts.before ?? []);
-  const code = [buildPrelude(params, opts.plain), r.code, `#line 1 0`, MAIN].join('\n');
+  const code = [buildPrelude(params, opts.plain), r.code, `#line 1 0`, opts.reference ? MAIN_REFERENCE : MAIN].join('\n');
   return { code, files: [PRELUDE_FILE, ...r.files], errors: r.errors };
 }

@@ -53,6 +53,7 @@ export function paramDeclarations(params: readonly Param[]): string[] {
 export function appDeclarations(): string[] {
   return [
     'uniform int u_probe; // 0 = normal image, 1 = exact fetch-count read-out for lab.fetches()',
+    'uniform float u_footprint; // scales every fetch\'s gradients: 1 = normal, 0 = reference (finest mip level)',
     `#define HEAT_MAX ${HEAT_MAX.toFixed(1)}`,
     `const vec3 HEAT_STOPS[${HEAT_STOPS.length}] = vec3[${HEAT_STOPS.length}](${HEAT_STOPS.map(vec3).join(', ')});`,
   ];
@@ -70,6 +71,25 @@ void main() {
     vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
     mainImage(color, gl_FragCoord.xy);
     shadertoy_out_color = vec4(color.rgb, 1.0);
+}
+`;
+
+/**
+ * main() of the ground-truth reference: the average of N x N stratified sub-pixel rays (u_refN),
+ * each a full mainImage call; the app sets u_footprint = 0 so every fetch reads the finest level.
+ */
+export const MAIN_REFERENCE = `
+uniform int u_refN;
+out vec4 shadertoy_out_color;
+void main() {
+    vec3 acc = vec3(0.0);
+    for (int j = 0; j < u_refN; j++)
+    for (int i = 0; i < u_refN; i++) {
+        vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
+        mainImage(color, gl_FragCoord.xy + (vec2(i, j) + 0.5) / float(u_refN) - 0.5);
+        acc += color.rgb;
+    }
+    shadertoy_out_color = vec4(acc / float(u_refN * u_refN), 1.0);
 }
 `;
 

@@ -61,7 +61,9 @@ export function parameterDefines(tech: Technique, params: ParamValues): string[]
 
 /** App-only declarations turned into constants: the probe is off on Shadertoy. */
 function appDefines(): string[] {
-  return appDeclarations().map((l) => (l.startsWith('uniform int u_probe') ? '#define u_probe 0' : l));
+  return appDeclarations().map((l) =>
+    l.startsWith('uniform int u_probe') ? '#define u_probe 0' : l.startsWith('uniform float u_footprint') ? '#define u_footprint 1.0' : l,
+  );
 }
 
 export function exportChannels(tech: Technique, params: ParamValues, code: string, textureUrl: (n: string) => string): ExportChannel[] {

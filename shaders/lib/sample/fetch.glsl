@@ -2,6 +2,8 @@
 // g_fetches, so the fetch-count view and lab.fetches() can never drift from what the code does.
 //   vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy)  textureGrad with explicit derivatives
 //   vec4 fetchTex(sampler2D s, vec2 uv)                      texture() with implicit derivatives
+// u_footprint (app uniform) scales the gradients: 1 normally, 0 for the ground-truth reference,
+// where every fetch reads the finest mip level and the app supersamples the pixel instead.
 // Cost: 1 fetch each.
 #ifndef SAMPLE_FETCH
 #define SAMPLE_FETCH
@@ -9,12 +11,13 @@
 
 vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
     g_fetches++;
-    return textureGrad(s, uv, dx, dy);
+    return textureGrad(s, uv, dx * u_footprint, dy * u_footprint);
 }
 
 vec4 fetchTex(sampler2D s, vec2 uv) {
     g_fetches++;
-    return texture(s, uv);
+    // u_footprint is a uniform: both branches are uniform control flow for texture()'s derivatives
+    return u_footprint > 0.0 ? texture(s, uv) : textureGrad(s, uv, vec2(0.0), vec2(0.0));
 }
 
 #endif

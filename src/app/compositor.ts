@@ -1,0 +1,117 @@
+// What a frame shows: the technique alone, an A/B split (B right of the divider), the difference
+// view |A - B|, or the ground-truth reference rendered progressively in strips. Moving the divider
+// only changes a scissor rectangle: nothing recompiles.
+import { DiffPass } from '../gl/diff-pass';
+import { RenderTarget } from '../gl/targets';
+import { carryOver } from '../params';
+import type { SourceError } from '../shaders/includes';
+import type { Technique } from '../techniques';
+import type { App, ProgramRun } from './app';
+
+/** Reference strips are sized so one frame costs about this many plain frames. */
+const REFERENCE_FRAME_COST = 4;
+
+export class Compositor {
+  /** Technique B of an A/B comparison. */
+  compare: Technique | undefined;
+  /** Divider position, 0..1 of the width: A left of it, B right. */
+  split = 0.5;
+  /** Compile errors of B or of the reference program (shown like any error). */
+  errors: SourceError[] = [];
+  /** Progress of the reference image, 0..1. */
+  progress = 1;
+  private readonly a: RenderTarget;
+  private readonly b: RenderTarget;
+  private readonly ref: RenderTarget;
+  private diff: DiffPass | undefined;
+  private refKey = '';
+  private refRow = 0;
+
+  constructor(private readonly app: App) {
+    this.a = new RenderTarget(app.drawer.gl);
+    this.b = new RenderTarget(app.drawer.gl);
+    this.ref = new RenderTarget(app.drawer.gl);
+  }
+
+  /** Technique B's run: its program and the shared values of A's state. */
+  runB(view?: string): ProgramRun | undefined {
+    const t = this.compare;
+    if (!t) return undefined;
+    const app = this.app;
+    const built = app.programs.compile(t, app.workspace.sources());
+    this.errors = built.errors.map((e) => ({ ...e, message: `(B: ${t.slug}) ${e.message}` }));
+    if (!built.info) return undefined;
+    const params = carryOver(t.params, app.params);
+    if (view) params.view = view;
+    return { info: built.info, tech: t, params };
+  }
+
+  /** The reference variant of a technique (N x N rays, finest mip). */
+  runReference(tech: Technique, params = this.app.params): ProgramRun | undefined {
+    const built = this.app.programs.compile(tech, this.app.workspace.sources(), { reference: true });
+    this.errors = built.errors;
+    return built.info ? { info: built.info, tech, params } : undefined;
+  }
+
+  /** Draw this frame; returns false while a progressive image is still incomplete. */
+  draw(): boolean {
+    const app = this.app;
+    const { width: w, height: h } = app.canvas;
+    this.errors = [];
+    if (app.params.quality === 'reference') return this.drawReference(w, h);
+    const call = app.drawCall();
+    if (!call) return true;
+    const b = this.compare ? this.runB(app.params.view === 'diff' ? 'shaded' : undefined) : undefined;
+    app.programs.pinned = new Set(b ? [b.info] : []);
+    if (!b) {
+      app.drawer.draw(call);
+      return true;
+    }
+    const callB = app.drawCall({}, b);
+    if (!callB) return true;
+    if (app.params.view === 'diff') {
+      const callA = app.drawCall({}, { info: call.info, tech: app.tech, params: { ...app.params, view: 'shaded' } });
+      if (!callA) return true;
+      this.a.ensure(w, h);
+      this.b.ensure(w, h);
+      app.drawer.draw(callA, this.a.framebuffer);
+      app.drawer.draw(callB, this.b.framebuffer);
+      this.diff ??= new DiffPass(app.drawer.gl);
+      this.diff.draw(this.a.texture, this.b.texture, Number(app.params.gain ?? 8), w, h);
+      return true;
+    }
+    const x = Math.round(Math.min(1, Math.max(0, this.split)) * w);
+    app.drawer.draw(call, null, [0, 0, x, h]);
+    app.drawer.draw(callB, null, [x, 0, w - x, h]);
+    return true;
+  }
+
+  /** One strip of the reference per frame, top to bottom, over the plain image; then it holds. */
+  private drawReference(w: number, h: number): boolean {
+    const app = this.app;
+    const run = this.runReference(app.tech);
+    const n = Math.round(Number(app.params.samples ?? 8));
+    const call = run && app.drawCall({ u_footprint: 0, u_refN: n }, run);
+    const plain = app.drawCall();
+    if (!call || !plain) {
+      if (plain) app.drawer.draw(plain);
+      return true;
+    }
+    app.programs.pinned = new Set([call.info]);
+    const key = JSON.stringify([app.programs.version, app.channels.generation, app.tech.slug, app.params, app.clock.time, w, h]);
+    if (this.ref.ensure(w, h) || key !== this.refKey) {
+      this.refKey = key;
+      this.refRow = h;
+      app.drawer.draw(plain, this.ref.framebuffer); // the plain image until the strips cover it
+    }
+    if (this.refRow > 0) {
+      const rows = Math.max(1, Math.round((h * REFERENCE_FRAME_COST) / (n * n)));
+      const y = Math.max(0, this.refRow - rows);
+      app.drawer.draw(call, this.ref.framebuffer, [0, y, w, this.refRow - y]);
+      this.refRow = y;
+    }
+    this.progress = 1 - this.refRow / h;
+    this.ref.blitTo(null);
+    return this.refRow === 0;
+  }
+}

@@ -1,0 +1,37 @@
+// Image error metrics over RGBA8 pixel arrays: PSNR (own code: one line of math) and SSIM
+// (the ssim.js library, the Wang et al. 2004 definition with its default 11x11 Gaussian window).
+import { ssim as ssimJs } from 'ssim.js';
+
+/** PSNR cap: identical images report Infinity; callers that need a number use this. */
+export const PSNR_CAP_DB = 100;
+
+/** Peak signal-to-noise ratio in dB over the RGB channels; Infinity for identical images. */
+export function psnr(a: Uint8Array | Uint8ClampedArray, b: Uint8Array | Uint8ClampedArray): number {
+  if (a.length !== b.length) throw new Error(`psnr: sizes differ (${a.length} vs ${b.length})`);
+  let se = 0;
+  let n = 0;
+  for (let i = 0; i < a.length; i++) {
+    if (i % 4 === 3) continue;
+    const d = (a[i] ?? 0) - (b[i] ?? 0);
+    se += d * d;
+    n++;
+  }
+  const mse = se / Math.max(n, 1);
+  return mse === 0 ? Infinity : 10 * Math.log10((255 * 255) / mse);
+}
+
+/** Mean SSIM of two RGBA8 images of the same size (1 = identical). */
+export function ssim(a: Uint8Array | Uint8ClampedArray, b: Uint8Array | Uint8ClampedArray, width: number, height: number): number {
+  if (a.length !== b.length || a.length !== width * height * 4) throw new Error('ssim: sizes differ');
+  const img = (d: Uint8Array | Uint8ClampedArray) => ({ data: new Uint8ClampedArray(d.buffer, d.byteOffset, d.byteLength), width, height });
+  return ssimJs(img(a), img(b)).mssim;
+}
+
+/** Keep only the pixels where mask is true (for metrics over a region, e.g. near silhouettes). */
+export function maskPixels(px: Uint8Array, mask: (pixel: number) => boolean): Uint8Array {
+  const out: number[] = [];
+  for (let p = 0; p < px.length / 4; p++) if (mask(p)) out.push(px[p * 4] ?? 0, px[p * 4 + 1] ?? 0, px[p * 4 + 2] ?? 0, 255);
+  return Uint8Array.from(out);
+}
+
+export const formatPsnr = (db: number): string => (Number.isFinite(db) ? db.toFixed(2) : '∞');
