@@ -61,6 +61,10 @@ export interface Lab {
   measure(opts?: MeasureOptions): Promise<Measurement>;
   /** The ground-truth reference image of the current state (N x N rays, finest mip), bottom-up rows. */
   reference(): Promise<{ width: number; height: number; data: Uint8Array }>;
+  /** Edit a shader file from the console (kept like a browser edit); resolves after the next frame. */
+  edit(path: string, text: string): Promise<void>;
+  /** Drop the browser edit of a file. */
+  revert(path: string): Promise<void>;
   /** The current technique as Shadertoy code, save-format JSON, and the channel bindings. */
   exportShadertoy(): ShadertoyExport;
   /** Import Shadertoy code or JSON as a new technique; resolves with its slug after its first frame. */
@@ -119,6 +123,19 @@ export function createLab(app: App, renderer: string): Lab {
     },
     source: () => app.programs.current?.code ?? '',
     exportShadertoy: () => exportCurrent(app),
+    async edit(path: string, text: string) {
+      if (typeof path !== 'string' || typeof text !== 'string') throw new Error('lab.edit(path, text) takes two strings');
+      app.workspace.edit(path, text);
+      app.rebuild();
+      app.events.sources?.();
+      await app.nextFrame();
+    },
+    async revert(path: string) {
+      app.workspace.revert(String(path));
+      app.rebuild();
+      app.events.sources?.();
+      await app.nextFrame();
+    },
     measure: (opts?: MeasureOptions) => measure(app, opts),
     async reference() {
       const info = app.programs.current?.info;

@@ -1,0 +1,152 @@
+// Compare and measure in the page: the A/B split shows A left and B right exactly as each renders
+// alone, the divider moves without recompiling, the difference view, the reference, the GPU timer,
+// and bad input (unknown compare slug, N out of range, measuring over a compile error).
+import type { Page } from '@playwright/test';
+import { SMALL, captureCanvas, expect, expectRendered, openLab, test } from './fixtures';
+
+const W = 480;
+const H = 270;
+
+/** Pixels of columns [x0, x1) of a bottom-up RGBA capture. */
+function columns(px: readonly number[], x0: number, x1: number): number[] {
+  const out: number[] = [];
+  for (let y = 0; y < H; y++) for (let x = x0; x < x1; x++) for (let c = 0; c < 4; c++) out.push(px[(y * W + x) * 4 + c] ?? 0);
+  return out;
+}
+const same = (a: readonly number[], b: readonly number[]): number => a.reduce((n, v, i) => n + (v === b[i] ? 0 : 1), 0);
+
+const alone = async (page: Page, slug: string): Promise<number[]> => {
+  await page.evaluate((s) => window.lab?.set({ technique: s, compare: null }), slug);
+  return captureCanvas(page);
+};
+
+test('A/B split: left of the divider is A alone, right is B alone; dragging recompiles nothing', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=triplanar&compare=tiling-voronoi&split=0.4&t=2&${SMALL}`);
+  await expectRendered(page);
+  expect(await page.evaluate(() => window.lab?.state())).toMatchObject({ technique: 'triplanar', compare: 'tiling-voronoi', split: 0.4 });
+  const split = await captureCanvas(page);
+  const x = Math.round(0.4 * W);
+  const a = await alone(page, 'triplanar');
+  const b = await alone(page, 'tiling-voronoi');
+  expect(same(columns(split, 0, x), columns(a, 0, x)), 'left side = A').toBe(0);
+  expect(same(columns(split, x, W), columns(b, x, W)), 'right side = B').toBe(0);
+  expect(same(columns(a, x, W), columns(b, x, W)), 'A and B differ there').toBeGreaterThan(1000);
+
+  await page.evaluate(() => window.lab?.set({ technique: 'triplanar', compare: 'tiling-voronoi' }));
+  const v = await page.evaluate(() => window.lab?.programVersion());
+  const labels = page.locator('.ab-label');
+  await expect(labels.first()).toContainText('A: Triplanar');
+  const divider = page.locator('.ab-divider');
+  const box = await divider.boundingBox();
+  if (!box) throw new Error('no divider');
+  await page.mouse.move(box.x + 3, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 3 + 96, box.y + box.height / 2, { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(() => page.evaluate(() => window.lab?.state().split ?? 0)).toBeGreaterThan(0.55);
+  expect(await page.evaluate(() => window.lab?.programVersion()), 'no recompile').toBe(v);
+  await expect(page).toHaveURL(/compare=tiling-voronoi/);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('view=diff shows |A − B| as a heatmap: dark where equal, bright where not', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=tiling-repeat&compare=tiling-repeat&view=diff&t=2&${SMALL}`);
+  const self = await page.evaluate(() => window.lab?.pixels());
+  // A against itself: every pixel is the heatmap's zero colour
+  const zero = [self?.data[0], self?.data[1], self?.data[2]];
+  let off = 0;
+  for (let i = 0; self && i < self.data.length; i += 4) if (self.data[i] !== zero[0] || self.data[i + 1] !== zero[1] || self.data[i + 2] !== zero[2]) off++;
+  expect(off).toBe(0);
+  await page.evaluate(() => window.lab?.set({ compare: 'tiling-voronoi' }));
+  await expectRendered(page);
+  await expect(page.locator('.ab-label').first()).toContainText('|A − B|');
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the reference of tiling-repeat in the top view is smooth and matches the mip-mapped render', async ({ page, consoleErrors }) => {
+  test.setTimeout(180_000);
+  await openLab(page, `technique=tiling-repeat&camera=top&dist=12&t=2&samples=8&aniso=1&${SMALL}`);
+  const plain = await page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
+  const ref = await page.evaluate(async () => Array.from((await window.lab?.reference())?.data ?? []));
+  // one sample per pixel at the finest level: what the reference averages
+  await page.evaluate(() => window.lab?.set({ params: { samples: 1, quality: 'reference' } }));
+  await expect.poll(() => page.evaluate(() => window.lab?.state().params.quality)).toBe('reference');
+  const single = await page.evaluate(async () => Array.from((await window.lab?.reference())?.data ?? []));
+  const hf = (px: number[]): number => {
+    let e = 0;
+    for (let y = 0; y < H; y++)
+      for (let x = 1; x < W; x++) {
+        const i = (y * W + x) * 4;
+        e += Math.abs((px[i] ?? 0) - (px[i - 4] ?? 0));
+      }
+    return e / (W * H);
+  };
+  const psnr = await page.evaluate(
+    ([a, b]) => {
+      let se = 0;
+      let n = 0;
+      for (let i = 0; i < a.length; i++) if (i % 4 !== 3) { se += ((a[i] ?? 0) - (b[i] ?? 0)) ** 2; n++; }
+      return 10 * Math.log10((255 * 255) / (se / n));
+    },
+    [ref, plain] as [number[], number[]],
+  );
+  const eRef = hf(ref);
+  const eOne = hf(single);
+  expect(eRef, `high-frequency energy: reference ${eRef.toFixed(2)} vs one sample ${eOne.toFixed(2)}`).toBeLessThan(eOne * 0.92); // measured here: 31.9 vs 37.6
+  expect(psnr, `reference vs plain mip-mapped render: PSNR ${psnr.toFixed(2)} dB`).toBeGreaterThan(27); // measured here: 28.5 dB
+  expect(consoleErrors).toEqual([]);
+});
+
+test('lab.measure: fetches, GPU time by timer query growing with a heavier shader, error vs reference, A vs B', async ({ page, consoleErrors }) => {
+  test.setTimeout(240_000);
+  await openLab(page, `technique=tiling-repeat&compare=tiling-voronoi&t=2&samples=2&size=240x135&gui=0`);
+  const m = await page.evaluate(() => window.lab?.measure({ draws: 9 }));
+  if (!m) throw new Error('no measurement');
+  expect(m.method).toBe('timer-query');
+  expect(m.rows.map((r) => r.technique)).toEqual(['tiling-repeat', 'tiling-voronoi']);
+  const [rep, vor] = m.rows;
+  expect(rep?.fetches).toMatchObject({ mean: 1, max: 1 });
+  expect(vor?.fetches).toMatchObject({ mean: 9, max: 9 });
+  for (const r of m.rows) {
+    expect(r.gpu.medianMs).toBeGreaterThan(0);
+    expect(r.gpu.minMs).toBeLessThanOrEqual(r.gpu.medianMs);
+    expect(r.gpu.maxMs).toBeGreaterThanOrEqual(r.gpu.medianMs);
+    expect(r.reference?.ssim).toBeGreaterThan(0);
+    expect(r.reference?.ssim).toBeLessThanOrEqual(1);
+  }
+  expect(vor?.gpu.medianMs ?? 0, `voronoi ${vor?.gpu.medianMs} ms vs repeat ${rep?.gpu.medianMs} ms`).toBeGreaterThan((rep?.gpu.medianMs ?? 0) * 1.2);
+  expect(rep?.vsUntextured ?? 0).toBeGreaterThan(1);
+  expect(m.ab?.psnr).toBeGreaterThan(5);
+  expect(m.ab?.ssim).toBeLessThan(1);
+
+  // the page's Measure button shows the same kind of table, with copy as Markdown
+  await page.goto(`/?technique=tiling-repeat&t=2&samples=2&size=240x135`);
+  await page.evaluate(() => window.lab?.ready);
+  await page.getByText('Measure', { exact: true }).click();
+  await expect(page.locator('#measure table')).toContainText('tiling-repeat', { timeout: 120_000 });
+  await expect(page.locator('#measure')).toContainText('copy as Markdown');
+  expect(consoleErrors).toEqual([]);
+});
+
+test('bad input: unknown compare slug, N out of range, measuring over a compile error', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=triplanar&compare=nope&samples=99&t=2&${SMALL}`);
+  await expectRendered(page);
+  await expect(page.locator('#warnings')).toContainText('compare: "nope" does not exist');
+  await expect(page.locator('#warnings')).toContainText('samples: 99 is outside 1..16; clamped to 16');
+  expect(await page.evaluate(() => window.lab?.state().compare)).toBeNull();
+  await page.evaluate(() => window.lab?.set({ compare: 'also-nope' }));
+  await expect(page.locator('#warnings')).toContainText('also-nope');
+  await expectRendered(page);
+
+  // a compile error on screen: measuring says so clearly, and the view keeps running
+  const good = await captureCanvas(page);
+  await page.evaluate(() => window.lab?.edit('techniques/triplanar.glsl', 'void mainImage(out vec4 c, in vec2 p) { c = oops; }'));
+  await expect(page.locator('#errors')).toContainText('techniques/triplanar.glsl:1');
+  const msg = await page.evaluate(() => window.lab?.measure().then(() => 'measured', (e: Error) => e.message));
+  expect(msg).toMatch(/Fix the compile error first \(techniques\/triplanar\.glsl:1/);
+  await page.evaluate(() => window.lab?.set({}));
+  expect(same(good, await captureCanvas(page))).toBe(0);
+  await page.evaluate(() => window.lab?.revert('techniques/triplanar.glsl'));
+  expect(await page.evaluate(() => window.lab?.errors())).toEqual([]);
+  expect(consoleErrors).toEqual([]);
+});
