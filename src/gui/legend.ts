@@ -15,7 +15,7 @@ function swatch(color: string, label: string): HTMLElement {
   return row;
 }
 
-export function showLegend(el: HTMLElement, view: string, texture: { width: number; height: number } | undefined): void {
+export function showLegend(el: HTMLElement, view: string, texture: { width: number; height: number } | undefined, gain = 8): void {
   el.replaceChildren();
   const title = document.createElement('div');
   title.className = 'head';
@@ -30,7 +30,7 @@ export function showLegend(el: HTMLElement, view: string, texture: { width: numb
   } else if (view === 'fetches') {
     title.textContent = 'texture fetches / pixel';
     el.append(title);
-    for (let n = 0; n <= HEAT_MAX; n += 2) {
+    for (let n = 0; n <= HEAT_MAX; n++) {
       const s = (n / HEAT_MAX) * (HEAT_STOPS.length - 1);
       const i = Math.min(Math.floor(s), HEAT_STOPS.length - 2);
       const a = HEAT_STOPS[i] ?? [0, 0, 0];
@@ -38,6 +38,18 @@ export function showLegend(el: HTMLElement, view: string, texture: { width: numb
       const f = s - i;
       el.append(swatch(css(a.map((v, j) => v + ((b[j] ?? v) - v) * f), 255), String(n)));
     }
+  } else if (view === 'diff') {
+    title.textContent = 'max channel |A − B|';
+    el.append(title);
+    for (let i = 0; i < HEAT_STOPS.length; i++) {
+      const v = i / (HEAT_STOPS.length - 1) / gain;
+      el.append(swatch(css(HEAT_STOPS[i] ?? [0, 0, 0], 255), `${(v * 255).toFixed(1)} / 255${i === HEAT_STOPS.length - 1 ? ' or more' : ''}`));
+    }
+  } else if (view === 'cells' || view === 'index') {
+    title.textContent = view === 'cells' ? 'tile / cell: random colour per cell' : 'virtual-pattern index';
+    const p = document.createElement('div');
+    p.textContent = view === 'cells' ? 'hue = the cell, thin lines = tile borders' : 'colour = which virtual variation';
+    el.append(title, p);
   } else if (view === 'weights') {
     title.textContent = 'projection weight';
     el.append(title, swatch('rgb(255,0,0)', 'x plane (yz)'), swatch('rgb(0,255,0)', 'y plane (zx)'), swatch('rgb(0,0,255)', 'z plane (xy)'));

@@ -29,8 +29,8 @@ export const HEAT_STOPS: readonly (readonly [number, number, number])[] = [
   [0.98, 0.85, 0.1],
   [0.95, 0.15, 0.1],
 ];
-/** Fetch count at the hot end of the heatmap. */
-export const HEAT_MAX = 16;
+/** Fetch count at the hot end of the heatmap: 10 keeps 1, 2, 3 and 4 fetches apart and 9 near the top. */
+export const HEAT_MAX = 10;
 
 const vec3 = (c: readonly number[]): string => `vec3(${c.map((v) => v.toFixed(3)).join(', ')})`;
 

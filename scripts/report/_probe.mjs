@@ -1,0 +1,30 @@
+import { chromium } from 'playwright-core';
+import { createServer } from 'vite';
+import { GPU_ARGS, chromiumPath } from '../chromium.mjs';
+const t0 = Date.now();
+const server = await createServer({ server: { port: 5321, strictPort: true, host: '127.0.0.1' }, logLevel: 'info' });
+await server.listen();
+const browser = await chromium.launch({ executablePath: chromiumPath(), args: GPU_ARGS });
+const page = await browser.newPage();
+page.on('console', (m) => console.log('console', m.type(), m.text()));
+const size = process.argv[2] ?? '480x270';
+await page.goto(`http://127.0.0.1:5321/?technique=triplanar&t=2&gui=0&size=${size}`);
+await page.waitForFunction(() => window.lab !== undefined);
+await page.evaluate(() => window.lab.ready);
+console.log('ready', (Date.now() - t0) / 1000);
+let t = Date.now();
+const slugs = await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
+const m = await page.evaluate((s) => window.lab.measure({ techniques: s, reference: false, draws: 15 }), slugs);
+console.log('measure no ref', (Date.now() - t) / 1000, JSON.stringify(m.rows.map((r) => [r.technique, r.fetches.mean.toFixed(2), r.gpu.medianMs.toFixed(2)])), m.untextured.medianMs, m.method, m.renderer);
+for (const n of [4, 8]) {
+  await page.evaluate((n) => window.lab.set({ params: { samples: n } }), n);
+  t = Date.now();
+  const m2 = await page.evaluate(() => window.lab.measure({ techniques: ['triplanar'], reference: true, draws: 3 }));
+  console.log('ref N', n, (Date.now() - t) / 1000, JSON.stringify(m2.rows[0].reference));
+}
+t = Date.now();
+const buf = await page.locator('#view').screenshot();
+console.log('shot', buf.length, (Date.now() - t) / 1000);
+await browser.close();
+await server.close();
+console.log('total', (Date.now() - t0) / 1000);
