@@ -16,6 +16,7 @@ import { createPanel } from './gui/panel';
 import { createSplitOverlay } from './gui/ab-split';
 import { showMeasurement } from './gui/measure-panel';
 import { measure } from './app/measure';
+import { watchContextLoss } from './app/context-loss';
 import { DEFAULT_TECHNIQUE, allTechniques } from './techniques';
 
 declare global {
@@ -47,6 +48,7 @@ function main(): void {
 
   const app = new App(gl, canvas); // loads the user's edits and imported techniques
   applySharedFragment(app, window.location.hash);
+  const heldBack = app.safeMode.recover(); // code that hung the GPU last time does not run again
   const { state, warnings } = parseUrl(window.location.search, allTechniques(), DEFAULT_TECHNIQUE);
   app.setTechnique(state.technique);
   Object.assign(app.params, state.params);
@@ -177,6 +179,23 @@ function main(): void {
       app.changed();
     }
   });
+
+  const lostEl = byId('lost');
+  watchContextLoss(app, canvas, {
+    lost: (m) => {
+      lostEl.textContent = m;
+      lostEl.hidden = false;
+    },
+    restored: () => {
+      lostEl.hidden = true;
+      refreshMessages();
+      editor?.notice();
+    },
+  });
+  if (heldBack.length > 0) {
+    setEditorOpen(true);
+    if (heldBack[0]) editor?.show(heldBack[0]);
+  }
 
   startHud(byId('hud'), app);
   byId('hud').hidden = !app.gui; // gui=0 is a clean view: no panel, no status line

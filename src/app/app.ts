@@ -13,6 +13,7 @@ import { Clock } from './clock';
 import { Compositor } from './compositor';
 import { Mouse, type OrbitDelta } from './mouse';
 import { Programs } from './programs';
+import { SafeMode } from './safe-mode';
 import type { Size } from './url-state';
 import { Workspace } from './workspace';
 
@@ -43,14 +44,17 @@ export class App {
   warnings: string[] = [];
   appErrors: SourceError[] = [];
   readonly workspace: Workspace;
-  readonly programs: Programs;
-  readonly channels: Channels;
+  programs: Programs;
+  channels: Channels;
   readonly events: AppEvents = {};
   /** Milliseconds of JS work in the last frames' callbacks, excluding the draw submission. */
   readonly cpuMs: number[] = [];
-  readonly drawer: Drawer;
-  readonly compositor: Compositor;
-  private readonly samplers: SamplerCache;
+  drawer: Drawer;
+  compositor: Compositor;
+  private samplers: SamplerCache;
+  /** True between webglcontextlost and webglcontextrestored: nothing is drawn. */
+  lost = false;
+  readonly safeMode: SafeMode;
   private readonly mouse: Mouse;
   private dirty = true;
   private compositorErrors = '[]';
@@ -71,6 +75,7 @@ export class App {
     this.compositor = new Compositor(this);
     this.samplers = new SamplerCache(gl);
     this.mouse = new Mouse(canvas, (d) => this.orbit(d));
+    this.safeMode = new SafeMode(this, safeStorage());
     this.ready = new Promise((resolve) => (this.firstFrame = resolve));
     window.addEventListener(SHADERS_EVENT, (e) => this.reloadSources((e as CustomEvent<ReadonlyMap<string, string>>).detail));
   }
@@ -82,6 +87,24 @@ export class App {
       requestAnimationFrame(loop);
     };
     requestAnimationFrame(loop);
+  }
+
+  /**
+   * After a context restore every GL object is gone: make programs, textures, samplers, targets and
+   * the vertex array anew. Technique, parameters, time, edits and the comparison are app state and
+   * stay as they were.
+   */
+  restoreGpu(): void {
+    const { compare, split } = this.compositor;
+    this.programs = new Programs(this.gl, this.programs.version + 1);
+    this.channels = this.channels.recreate(this.gl);
+    this.drawer = new Drawer(this.gl);
+    this.samplers = new SamplerCache(this.gl);
+    this.compositor = new Compositor(this);
+    this.compositor.compare = compare;
+    this.compositor.split = split;
+    this.lost = false;
+    this.rebuild();
   }
 
   /** Everything the frame needs to redraw; the next frame draws even with time paused. */
@@ -172,6 +195,7 @@ export class App {
   }
 
   rebuild(): void {
+    if (this.lost) return;
     this.programs.build(this.tech, this.workspace.sources());
     this.invalidate();
     this.events.messages?.();
@@ -260,11 +284,15 @@ export class App {
     try {
       this.clock.tick(now);
       this.resize();
+      this.safeMode.poll();
+      if (this.lost || this.gl.isContextLost()) return;
       if (!this.dirty && this.clock.paused) return;
       if (!this.programs.current) return;
+      this.safeMode.beforeDraw();
       const d0 = performance.now();
       const complete = this.compositor.draw();
       drawMs = performance.now() - d0;
+      this.safeMode.afterDraw();
       const waiting = this.channels.pending(); // after drawing, which starts any new loads
       this.dirty = !complete; // a progressive reference keeps drawing until it is complete
       const sig = JSON.stringify(this.compositor.errors);

@@ -15,6 +15,8 @@ export class Channels {
   private readonly mipDebug = new Map<string, GpuTexture>();
   /** An image the user loaded into a channel overrides the named texture there. */
   readonly userFiles: (GpuTexture | undefined)[] = [];
+  /** The files themselves, to upload again after a context loss. */
+  private readonly userBlobs: ({ blob: Blob; name: string } | undefined)[] = [];
   private readonly failed = new Set<string>();
   /** Increments whenever a channel's content can have changed (a load finished, a user file). */
   generation = 0;
@@ -67,11 +69,18 @@ export class Channels {
   /** Load a user's image into a channel; rejects with a clear message, leaving the channel as it was. */
   async loadFile(channel: number, file: Blob, name: string): Promise<GpuTexture> {
     const img = await decodeImage(file, name);
+    // larger than the GPU takes: texImage2D would fail silently and the channel would turn black
+    const max = Number(this.gl.getParameter(this.gl.MAX_TEXTURE_SIZE));
+    if (img.width > max || img.height > max) {
+      img.close();
+      throw new Error(`${name}: the image is ${img.width}×${img.height}; this GPU takes textures up to ${max}×${max}`);
+    }
     const tex = uploadImage(this.gl, img, `file:${name}`);
     img.close();
     const old = this.userFiles[channel];
     if (old) this.gl.deleteTexture(old.texture);
     this.userFiles[channel] = tex;
+    this.userBlobs[channel] = { blob: file, name };
     this.generation++;
     return tex;
   }
@@ -80,7 +89,18 @@ export class Channels {
     const old = this.userFiles[channel];
     if (old) this.gl.deleteTexture(old.texture);
     this.userFiles[channel] = undefined;
+    this.userBlobs[channel] = undefined;
     this.generation++;
+  }
+
+  /** The same channels on a new context (after a restore): shipped textures reload, user files re-upload. */
+  recreate(gl: GL): Channels {
+    const next = new Channels(gl, this.onFailure);
+    next.generation = this.generation + 1;
+    this.userBlobs.forEach((u, i) => {
+      if (u) void next.loadFile(i, u.blob, u.name).catch((e: Error) => this.onFailure(e.message));
+    });
+    return next;
   }
 
   /** What channel `i` shows for the texture name its parameter holds. */

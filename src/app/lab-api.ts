@@ -5,6 +5,7 @@ import { allTechniques } from '../techniques';
 import { type Periodicity, luminance, periodicity, tilePeriodPx } from '../metrics/periodicity';
 import type { ShadertoyExport } from '../shadertoy/export';
 import type { App } from './app';
+import { CHANNELS } from './channels';
 import { type FetchStats, type MeasureOptions, type Measurement, fetchStats, measure, referencePixels } from './measure';
 import { type ProbeResult, renderProbe } from './probes';
 import { shareLink } from './share-link';
@@ -69,6 +70,11 @@ export interface Lab {
   exportShadertoy(): ShadertoyExport;
   /** Import Shadertoy code or JSON as a new technique; resolves with its slug after its first frame. */
   importShadertoy(text: string): Promise<string>;
+  /**
+   * Load an image file into a channel, as "load image…" does; resolves after the frame that shows
+   * it, or rejects with the message the page shows (the channel keeps what it had).
+   */
+  loadImage(channel: number, data: Blob | Uint8Array, name?: string): Promise<void>;
   /** A link carrying technique, parameters, time and the edited code. */
   shareLink(): string;
   /** The assembled fragment source of the running program (prelude, inlined includes, main). */
@@ -144,6 +150,19 @@ export function createLab(app: App, renderer: string): Lab {
       return { width: app.canvas.width, height: app.canvas.height, data };
     },
     importShadertoy: (text: string) => importInto(app, text),
+    async loadImage(channel: number, data: Blob | Uint8Array, name = 'image') {
+      const c = Number(channel);
+      if (!Number.isInteger(c) || c < 0 || c >= CHANNELS) throw new Error(`lab.loadImage: channel must be 0..${CHANNELS - 1}`);
+      const blob = data instanceof Blob ? data : new Blob([data as Uint8Array<ArrayBuffer>]);
+      try {
+        await app.channels.loadFile(c, blob, String(name));
+      } catch (e) {
+        app.warn((e as Error).message);
+        throw e;
+      }
+      app.changed();
+      await app.nextFrame();
+    },
     shareLink() {
       const r = shareLink(app);
       if (!r.ok) throw new Error(r.message);

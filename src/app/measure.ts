@@ -5,7 +5,7 @@ import { rendererName } from '../gl/context';
 import { RenderTarget } from '../gl/targets';
 import { GpuTimer, type TimingMethod, type TimingSummary, summarize } from '../gl/timer';
 import { psnr, ssim } from '../metrics/image-metrics';
-import { carryOver } from '../params';
+import { carryOver, coerce } from '../params';
 import { ONE_FETCH_BASELINE, UNTEXTURED } from '../registry/baselines';
 import { type Technique, findTechnique } from '../techniques';
 import type { App, ProgramRun } from './app';
@@ -51,6 +51,12 @@ export interface MeasureOptions {
   draws?: number;
   /** Compute PSNR/SSIM against the reference (default true). */
   reference?: boolean;
+  /**
+   * Extra parameter values per technique slug, validated like any parameter (e.g. the report's
+   * `{ 'ray-differentials': { left: 'same' } }`: measured from another technique it would otherwise
+   * take its own defaults for the parameters the current one lacks).
+   */
+  params?: Record<string, Record<string, unknown>>;
 }
 
 const nextFrame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
@@ -73,10 +79,18 @@ export function fetchStats(app: App, run?: ProgramRun): FetchStats {
   return { mean: n ? sum / n : 0, max, pixels: n, nonFinite };
 }
 
-function runFor(app: App, t: Technique): ProgramRun {
+function runFor(app: App, t: Technique, extra: Record<string, unknown> = {}): ProgramRun {
   const built = app.programs.compile(t, app.workspace.sources());
   if (!built.info) throw new Error(`${t.slug} does not compile: ${built.errors.map((e) => `${e.file}:${e.line}: ${e.message}`).join('; ')}`);
-  return { info: built.info, tech: t, params: carryOver(t.params, app.params) };
+  const params = carryOver(t.params, app.params);
+  for (const [name, raw] of Object.entries(extra)) {
+    const p = t.params.find((x) => x.name === name);
+    if (!p) throw new Error(`measure: "${name}" is not a parameter of ${t.slug}`);
+    const c = coerce(p, raw);
+    if (c.warning) throw new Error(`measure: ${t.slug}: ${c.warning}`);
+    params[name] = c.value;
+  }
+  return { info: built.info, tech: t, params };
 }
 
 /** The reference image of a run, drawn offscreen in strips across frames (the page stays live). */
@@ -113,7 +127,7 @@ export async function measure(app: App, opts: MeasureOptions = {}): Promise<Meas
     if (!t) throw new Error(`measure: technique "${s}" does not exist`);
     return t;
   });
-  const runs = techs.map((t) => runFor(app, t));
+  const runs = techs.map((t) => runFor(app, t, opts.params?.[t.slug]));
   const baseline = findTechnique(ONE_FETCH_BASELINE);
   const extra = baseline && !slugs.includes(baseline.slug) ? [runFor(app, baseline)] : [];
   const untextured = runFor(app, UNTEXTURED);

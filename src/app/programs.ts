@@ -33,7 +33,13 @@ export class Programs {
   /** Programs in use besides `current` (the B side, the reference): never evicted. */
   pinned: ReadonlySet<twgl.ProgramInfo> = new Set();
 
-  constructor(private readonly gl: GL) {}
+  /** `version` continues from `startVersion` (a context restore makes a new Programs). */
+  constructor(
+    private readonly gl: GL,
+    startVersion = 0,
+  ) {
+    this.version = startVersion;
+  }
 
   /** Build `tech` from `sources`; returns true when a new program now renders. */
   build(tech: Technique, sources: ReadonlyMap<string, string>): boolean {

@@ -2,7 +2,7 @@
 // carries the edited files (compressed) and any imported technique they need.
 import { type SharePayload, decodeShare, encodeShare } from '../share';
 import type { App } from './app';
-import type { UserTechniqueRecord } from './user-techniques';
+import { isUserTechniqueRecord } from './user-techniques';
 import { serializeUrl } from './url-state';
 
 export type LinkResult = { ok: true; url: string } | { ok: false; message: string };
@@ -25,9 +25,6 @@ export function shareLink(app: App): LinkResult {
   return enc.ok ? { ok: true, url: `${base}#${enc.fragment}` } : enc;
 }
 
-const isRecord = (r: unknown): r is UserTechniqueRecord =>
-  typeof r === 'object' && r !== null && typeof (r as UserTechniqueRecord).slug === 'string' && /^user-[a-z0-9-]+$/.test((r as UserTechniqueRecord).slug) && Array.isArray((r as UserTechniqueRecord).channels);
-
 /**
  * Apply a share link's fragment before the first build. A local edit the link replaces is kept as a
  * backup in storage and named in a warning, so opening a link never loses work.
@@ -40,7 +37,10 @@ export function applySharedFragment(app: App, hash: string): void {
     return;
   }
   const ws = app.workspace;
-  for (const r of d.payload.techniques ?? []) if (isRecord(r)) ws.adopt(r);
+  const records = d.payload.techniques ?? [];
+  for (const r of records) if (isUserTechniqueRecord(r)) ws.adopt(r);
+  const damaged = records.filter((r) => !isUserTechniqueRecord(r)).length;
+  if (damaged > 0) app.warn(`this link carries ${damaged} damaged imported technique record${damaged > 1 ? 's' : ''}; left out`);
   for (const [path, text] of Object.entries(d.payload.files)) {
     const mine = ws.edits.get(path);
     if (mine && mine.text !== text) {

@@ -57,14 +57,35 @@ export function recordFor(shader: ImportedShader, slug: string): UserTechniqueRe
   };
 }
 
+const FILTERS: readonly unknown[] = ['nearest', 'linear', 'mipmap'];
+const isChannel = (c: unknown): boolean => {
+  if (typeof c !== 'object' || c === null) return false;
+  const { channel, texture } = c as { channel?: unknown; texture?: unknown };
+  return typeof channel === 'number' && Number.isInteger(channel) && channel >= 0 && channel <= 3 && typeof texture === 'string';
+};
+
+/**
+ * A record userTechnique() can build, from storage or a share link (untrusted: a damaged one must
+ * be refused here, not throw while the page starts).
+ */
+export function isUserTechniqueRecord(r: unknown): r is UserTechniqueRecord {
+  if (typeof r !== 'object' || r === null) return false;
+  const x = r as Record<string, unknown>;
+  return (
+    typeof x.slug === 'string' && x.slug.length <= 64 && /^user-[a-z0-9-]+$/.test(x.slug) &&
+    typeof x.title === 'string' && x.title.length <= 200 &&
+    (x.description === undefined || (typeof x.description === 'string' && x.description.length <= 2000)) &&
+    (x.hasCommon === undefined || typeof x.hasCommon === 'boolean') &&
+    (x.filter === undefined || FILTERS.includes(x.filter)) &&
+    Array.isArray(x.channels) && x.channels.length <= 16 && x.channels.every(isChannel)
+  );
+}
+
 export function loadRecords(storage: Storage | undefined): UserTechniqueRecord[] {
   try {
     const list = JSON.parse(storage?.getItem(KEY) ?? '[]') as unknown;
     if (!Array.isArray(list)) return [];
-    return list.filter(
-      (r): r is UserTechniqueRecord =>
-        typeof r === 'object' && r !== null && typeof r.slug === 'string' && /^user-[a-z0-9-]+$/.test(r.slug) && typeof r.title === 'string' && Array.isArray(r.channels),
-    );
+    return list.filter(isUserTechniqueRecord);
   } catch {
     return [];
   }

@@ -13,6 +13,11 @@ export class Workspace {
   readonly edits: Edits;
   private records: UserTechniqueRecord[];
   private cached: Map<string, string> | undefined;
+  /**
+   * Edited files held back after they hung the GPU (safe mode): the editor still shows them, the
+   * programs are built from the shipped version until the user edits or retries them.
+   */
+  private readonly suspended = new Set<string>();
 
   constructor(
     private readonly storage: Storage | undefined,
@@ -24,8 +29,41 @@ export class Workspace {
   }
 
   sources(): ReadonlyMap<string, string> {
-    this.cached ??= this.edits.overlay(this.shipped);
+    if (!this.cached) {
+      const out = this.edits.overlay(this.shipped);
+      for (const p of this.suspended) {
+        const disk = this.shipped.get(p);
+        if (disk === undefined) out.delete(p);
+        else out.set(p, disk);
+      }
+      this.cached = out;
+    }
     return this.cached;
+  }
+
+  /** What the editor shows for a file: the browser edit (even a suspended one), else the shipped file. */
+  textFor(path: string): string | undefined {
+    return this.edits.get(path)?.text ?? this.shipped.get(path);
+  }
+
+  suspend(paths: readonly string[]): void {
+    for (const p of paths) this.suspended.add(p);
+    this.cached = undefined;
+  }
+
+  unsuspend(paths: readonly string[] = [...this.suspended]): void {
+    for (const p of paths) this.suspended.delete(p);
+    this.cached = undefined;
+  }
+
+  suspendedPaths(): string[] {
+    return [...this.suspended];
+  }
+
+  /** Files of this program that are not the shipped version (browser edits, imported code). */
+  untrusted(files: readonly string[]): string[] {
+    // a held-back file is built from its shipped version: not untrusted
+    return files.filter((f) => !this.suspended.has(f) && (f.startsWith('user/') || this.modified(f)));
   }
 
   /** Edited shipped files whose disk version changed since the edit began. */
@@ -41,6 +79,7 @@ export class Workspace {
   }
 
   edit(path: string, text: string): void {
+    this.suspended.delete(path); // editing a held-back file is the user retrying it
     const existing = this.edits.get(path);
     this.edits.set(path, text, existing ? existing.base : (this.shipped.get(path) ?? ''));
     this.cached = undefined;

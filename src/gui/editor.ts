@@ -20,6 +20,8 @@ export interface Editor {
   mark(): void;
   current(): string;
   show(path: string): void;
+  /** Re-render the notices (stale files, safe mode). */
+  notice(): void;
 }
 
 export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: string, text: string) => Promise<void>) | undefined): Editor {
@@ -41,7 +43,9 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   const compileNow = (): boolean => {
     window.clearTimeout(timer);
     timer = undefined;
+    if (app.workspace.suspendedPaths().length > 0) app.workspace.unsuspend(); // an explicit retry
     app.rebuild();
+    renderNotice();
     return true;
   };
 
@@ -62,7 +66,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   ];
 
   const stateFor = (p: string): EditorState => {
-    const text = app.workspace.sources().get(p) ?? '';
+    const text = app.workspace.textFor(p) ?? '';
     const s = states.get(p);
     if (s && s.doc.toString() === text) return s;
     const fresh = EditorState.create({ doc: text, extensions });
@@ -123,8 +127,20 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
 
   const renderNotice = (): void => {
     const stale = app.workspace.stale();
+    const held = app.workspace.suspendedPaths();
     notice.replaceChildren();
-    notice.hidden = stale.length === 0;
+    notice.hidden = stale.length === 0 && held.length === 0;
+    if (held.length > 0) {
+      const row = document.createElement('div');
+      row.className = 'safe-mode';
+      row.append(
+        document.createTextNode(
+          `Safe mode: your code in ${held.join(', ')} hung the GPU (the context was lost while it ran), so it is not running: the shipped version is. It is still here to fix. `,
+        ),
+        button('try it again', 'run your edited code again', compileNow),
+      );
+      notice.append(row);
+    }
     for (const f of stale) {
       const row = document.createElement('div');
       row.append(
@@ -173,5 +189,5 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   };
 
   refresh();
-  return { refresh, mark, current: () => path, show };
+  return { refresh, mark, current: () => path, show, notice: renderNotice };
 }
