@@ -4,7 +4,9 @@ import type { SourceError } from '../shaders/includes';
 import { allTechniques } from '../techniques';
 import { type Periodicity, luminance, periodicity, tilePeriodPx } from '../metrics/periodicity';
 import type { ShadertoyExport } from '../shadertoy/export';
-import type { App } from './app';
+import type { App, ProgramRun } from './app';
+import { UNTEXTURED } from '../registry/baselines';
+import { carryOver } from '../params';
 import { CHANNELS } from './channels';
 import { type FetchStats, type MeasureOptions, type Measurement, fetchStats, measure, referencePixels } from './measure';
 import { type ProbeResult, renderProbe } from './probes';
@@ -77,6 +79,11 @@ export interface Lab {
   loadImage(channel: number, data: Blob | Uint8Array, name?: string): Promise<void>;
   /** A link carrying technique, parameters, time and the edited code. */
   shareLink(): string;
+  /**
+   * Everything a harness outside the browser needs to draw the current frame the same way: the
+   * assembled fragment source, every uniform's value (iMouse zero), and the texture on each unit.
+   */
+  drawState(slug?: string): { source: string; uniforms: Record<string, number | number[]>; channels: { unit: number; texture: string }[] };
   /** The assembled fragment source of the running program (prelude, inlined includes, main). */
   source(): string;
   /** The app's JS time per frame outside the draw call, over the last frames (ms). */
@@ -128,6 +135,25 @@ export function createLab(app: App, renderer: string): Lab {
       return px ? periodicity(luminance(px, width, height), width, height, lag) : { value: NaN, x: NaN, y: NaN, lag };
     },
     source: () => app.programs.current?.code ?? '',
+    drawState(slug?: string) {
+      // 'untextured' is the measurement baseline, not a registry technique
+      let run: ProgramRun | undefined;
+      if (slug === UNTEXTURED.slug) {
+        const built = app.programs.compile(UNTEXTURED, app.workspace.sources());
+        if (built.info) run = { info: built.info, tech: UNTEXTURED, params: carryOver(UNTEXTURED.params, app.params) };
+      }
+      const call = app.drawCall({ iMouse: [0, 0, 0, 0] }, run);
+      const uniforms: Record<string, number | number[]> = {};
+      for (const [k, v] of Object.entries(call?.uniforms ?? {})) {
+        if (typeof v === 'number') uniforms[k] = v;
+        else if (Array.isArray(v) && v.every((x) => typeof x === 'number')) uniforms[k] = v as number[];
+      }
+      const channels = [0, 1, 2, 3]
+        .map((unit) => ({ unit, texture: String(app.params[`ch${unit}`] ?? '') }))
+        .filter((c) => c.texture !== '' && app.tech.params.some((p) => p.name === `ch${c.unit}`));
+      const source = run ? (app.programs.compile(UNTEXTURED, app.workspace.sources()).code ?? '') : (app.programs.current?.code ?? '');
+      return { source, uniforms, channels };
+    },
     exportShadertoy: () => exportCurrent(app),
     async edit(path: string, text: string) {
       if (typeof path !== 'string' || typeof text !== 'string') throw new Error('lab.edit(path, text) takes two strings');

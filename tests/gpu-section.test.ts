@@ -1,0 +1,37 @@
+import { describe, expect, it } from 'vitest';
+// @ts-expect-error: plain ES module of the GPU report script, no type declarations
+import { END, START, gpuSummary, renderGpuSection, spliceGpuSection } from '../scripts/gpu/gpu-section.mjs';
+
+const head = (w: number, h: number) => ({ renderer: 'GPU X', version: 'ES 3.2', width: w, height: h });
+const row = (technique: string, ms: number[]) => ({ technique, ms, lumaStd: 10 });
+
+describe('GPU report section', () => {
+  const runs = [
+    [head(1920, 1080), row('untextured', [2, 2.2, 1.8]), row('triplanar', [5, 5.1, 4.9]), row('biplanar', [4, 4.1, 3.9]), row('tiling-repeat', [3, 3, 3]), row('tiling-offset', [6, 6, 6]), row('tiling-voronoi', [9, 9, 9]), row('tiling-virtual', [4.5, 4.5, 4.5])],
+    [head(3840, 2160), row('untextured', [8]), row('triplanar', [20]), row('biplanar', [21]), row('tiling-repeat', [12]), row('tiling-offset', [30]), row('tiling-voronoi', [40]), row('tiling-virtual', [35])],
+  ];
+  const s = gpuSummary(runs, 'info');
+  it('summarises medians and ratios per size, smallest size first', () => {
+    expect(s.sizes.map((x: { width: number }) => x.width)).toEqual([1920, 3840]);
+    expect(s.sizes[0].rows.triplanar).toMatchObject({ medianMs: 5, minMs: 4.9, maxMs: 5.1, draws: 3 });
+    expect(s.sizes[0].rows.biplanar.vsUntextured).toBeCloseTo(2, 6);
+    expect(s.sizes[0].rows.biplanar.vsOneFetch).toBeCloseTo(4 / 3, 6);
+  });
+  it('gives verdicts from the numbers: mixed sizes are not a confirmation', () => {
+    expect(s.claims[0].verdict).toMatch(/not distinguishable/);
+    expect(s.claims[1].verdict).toMatch(/^contradicted on cost/); // virtual is not cheapest at 4K here
+    const faster = gpuSummary([runs[0]]);
+    expect(faster.claims[0].verdict).toMatch(/^confirmed/);
+    expect(faster.claims[1].verdict).toMatch(/^confirmed on cost/);
+  });
+  it('renders and splices idempotently', () => {
+    const md = renderGpuSection(s);
+    expect(md).toContain('GPU X');
+    expect(md).toContain('| biplanar | 4.00 (3.90–4.10) | 3 | 2.00× | 1.33× |');
+    const once = spliceGpuSection('# R\n\ntext\n', md);
+    const twice = spliceGpuSection(once, md);
+    expect(twice).toBe(once);
+    expect(once.split(START)).toHaveLength(2);
+    expect(once.indexOf(END)).toBeGreaterThan(once.indexOf(START));
+  });
+});
