@@ -2,7 +2,7 @@
 // giving back the plain repeat, no mip seam at tile borders, baselines, bad input.
 import type { Page } from '@playwright/test';
 import { TILING } from '../src/registry/tiling';
-import { SMALL, captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test } from './fixtures';
+import { CANVAS_ONLY, SMALL, captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test } from './fixtures';
 
 /** Top view, 270 px for 9 world units at scale 0.5: one tile = 270 / (9 * 0.5) = 60 px exactly, 8 x 4.5 tiles. */
 const TOP = `camera=top&dist=9&t=2&${SMALL}`;
@@ -143,16 +143,16 @@ for (const t of TILING) {
   test(`${t.slug}: baselines of the top view and a high perspective`, async ({ page, consoleErrors }) => {
     await openLab(page, `technique=${t.slug}&${TOP}`);
     await expectRendered(page);
-    await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-top.png`);
+    await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-top.png`, { stylePath: CANVAS_ONLY });
     if (debugView) {
       await openLab(page, `technique=${t.slug}&view=${debugView}&${TOP}`);
       await expectRendered(page);
-      await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-top-${debugView}.png`);
+      await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-top-${debugView}.png`, { stylePath: CANVAS_ONLY });
     }
     // looking down the ground toward the horizon: the repeat's grid is plainest here
     await openLab(page, `technique=${t.slug}&yaw=20&pitch=28&dist=16&${PERSPECTIVE}`);
     await expectRendered(page);
-    await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-overview.png`);
+    await expect(page.locator('#view')).toHaveScreenshot(`${t.slug}-overview.png`, { stylePath: CANVAS_ONLY });
     expect(consoleErrors).toEqual([]);
   });
 }
