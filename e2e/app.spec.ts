@@ -115,3 +115,34 @@ test('a user image loads into a channel', async ({ page, consoleErrors }) => {
   await expectRendered(page);
   expect(consoleErrors).toEqual([]);
 });
+
+test('a browser without WebGL2 gets a clear message instead of a blank page', async ({ page }) => {
+  await page.addInitScript(() => {
+    const orig = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, id: string, ...rest: unknown[]) {
+      return id === 'webgl2' ? null : (orig as (...a: unknown[]) => unknown).call(this, id, ...rest);
+    } as typeof orig;
+  });
+  await page.goto('/?technique=triplanar');
+  await expect(page.locator('#fatal')).toBeVisible();
+  await expect(page.locator('#fatal')).toContainText('WebGL2 is not available');
+  expect(await page.evaluate(() => window.lab)).toBeUndefined();
+});
+
+test('iMouse follows Shadertoy: pixels from bottom-left, z > 0 while pressed, negative after release', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=triplanar&t=1&${SMALL}`);
+  const box = await page.locator('#view').boundingBox();
+  if (!box) throw new Error('no canvas');
+  const mouse = () => page.evaluate(() => window.lab?.mouse());
+  expect(await mouse()).toEqual([0, 0, 0, 0]);
+  await page.mouse.move(box.x + 100, box.y + 70);
+  await page.mouse.down();
+  // the click frame: w > 0 only then; |zw| is where the click started, y measured from the bottom
+  expect(await mouse()).toEqual([100, 200, 100, 200]);
+  await page.mouse.move(box.x + 140, box.y + 90, { steps: 2 });
+  await page.evaluate(() => window.lab?.set({})); // a frame passes
+  expect(await mouse()).toEqual([140, 180, 100, -200]);
+  await page.mouse.up();
+  expect(await mouse()).toEqual([140, 180, -100, -200]);
+  expect(consoleErrors).toEqual([]);
+});

@@ -55,7 +55,7 @@ export class App {
   /** True between webglcontextlost and webglcontextrestored: nothing is drawn. */
   lost = false;
   readonly safeMode: SafeMode;
-  private readonly mouse: Mouse;
+  readonly mouse: Mouse;
   private dirty = true;
   private compositorErrors = '[]';
   private afterFrame: (() => void)[] = [];

@@ -49,6 +49,8 @@ export interface Lab {
    * with the current settings plus `params`; the running program and the canvas stay as they are.
    */
   probe(slug: string, params?: Record<string, unknown>): ProbeResult;
+  /** Shadertoy's iMouse as the next frame gets it. */
+  mouse(): [number, number, number, number];
   /** The canvas's pixels, rows bottom-up (GL order). */
   pixels(): { width: number; height: number; data: Uint8Array };
   renderer(): string;
@@ -124,6 +126,7 @@ export function createLab(app: App, renderer: string): Lab {
     warnings: () => [...app.warnings],
     fetches: () => fetchStats(app),
     probe: (slug, params) => renderProbe(app, slug, params),
+    mouse: () => app.mouse.peek(),
     pixels: () => ({ width: app.canvas.width, height: app.canvas.height, data: app.readCanvas() }),
     renderer: () => renderer,
     programVersion: () => app.programs.version,

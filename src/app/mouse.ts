@@ -28,11 +28,18 @@ export class Mouse {
     canvas.addEventListener('wheel', (e) => this.wheel(e), { passive: false });
   }
 
-  /** The iMouse value for this frame; call once per frame. */
+  /** The iMouse value for this frame; call once per frame (the click flag lasts one frame). */
   uniform(): [number, number, number, number] {
-    const z = this.down ? this.cx : -this.cx;
-    const w = this.clickedThisFrame ? this.cy : -this.cy;
+    const v = this.peek();
     this.clickedThisFrame = false;
+    return v;
+  }
+
+  /** The iMouse value the next frame will get, without using up the click flag. */
+  peek(): [number, number, number, number] {
+    const neg = (v: number): number => (v === 0 ? 0 : -v); // never -0: iMouse starts as (0, 0, 0, 0)
+    const z = this.down ? this.cx : neg(this.cx);
+    const w = this.clickedThisFrame ? this.cy : neg(this.cy);
     return [this.x, this.y, z, w];
   }
 
