@@ -1,14 +1,17 @@
 /// <reference types="vitest/config" />
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { CSP_HEADER, cspMeta } from './src/dev-server/csp.ts';
 import { saveEndpoint } from './src/dev-server/save-endpoint.ts';
 
 // The lab is a plain static app: shaders are pulled in as raw strings through import.meta.glob,
 // so Vite's own HMR delivers every save under shaders/ to the running page. The dev server also
-// serves the "save to disk" endpoint (writes inside shaders/ only).
+// serves the "save to disk" endpoint (writes inside shaders/ only). The build carries a
+// Content-Security-Policy (no inline script, no eval; see src/dev-server/csp.ts); preview sends it too.
 export default defineConfig({
-  plugins: [saveEndpoint(fileURLToPath(new URL('./shaders', import.meta.url)))],
+  plugins: [saveEndpoint(fileURLToPath(new URL('./shaders', import.meta.url))), cspMeta()],
   server: { port: 5173 },
+  preview: { headers: { 'Content-Security-Policy': CSP_HEADER } },
   build: { target: 'es2022' },
   test: { include: ['tests/**/*.test.ts'], environment: 'node' },
 });

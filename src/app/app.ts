@@ -197,6 +197,13 @@ export class App {
   rebuild(): void {
     if (this.lost) return;
     this.programs.build(this.tech, this.workspace.sources());
+    if (!this.programs.current) {
+      // nothing good yet (an edit kept in storage or a shared link that does not compile): run the
+      // shipped version meanwhile, and keep showing the errors of the code as edited
+      const errors = this.programs.errors;
+      this.programs.build(this.tech, this.workspace.shipped);
+      this.programs.errors = errors;
+    }
     this.invalidate();
     this.events.messages?.();
   }
@@ -287,7 +294,11 @@ export class App {
       this.safeMode.poll();
       if (this.lost || this.gl.isContextLost()) return;
       if (!this.dirty && this.clock.paused) return;
-      if (!this.programs.current) return;
+      if (!this.programs.current) {
+        // no program at all (an imported shader that never compiled): promises must not hang
+        this.settleFrame(true);
+        return;
+      }
       this.safeMode.beforeDraw();
       const d0 = performance.now();
       const complete = this.compositor.draw();
@@ -315,8 +326,9 @@ export class App {
     }
   }
 
-  private settleFrame(): void {
-    if (this.firstFrame && this.programs.current) {
+  /** `failed`: no frame could be drawn; waiting callers are released anyway (errors() says why). */
+  private settleFrame(failed = false): void {
+    if (this.firstFrame && (this.programs.current || failed)) {
       this.firstFrame();
       this.firstFrame = undefined;
     }

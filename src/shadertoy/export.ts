@@ -90,7 +90,8 @@ function header(tech: Technique, params: ParamValues, channels: readonly ExportC
     '// The lab shows its own textures; Shadertoy only has its built-in media, so the look differs there.',
     '// Mouse: dragging orbits the camera from the exported view (iMouse all zero = exactly the lab view).',
   ];
-  return lines.map((l) => l.replace(/\r?\n/g, ' '));
+  // every GLSL line break (a lone CR too): an imported name or description must not end its comment
+  return lines.map((l) => l.replace(/\r\n|\r|\n/g, ' '));
 }
 
 export function exportShadertoy(input: ExportInput): ShadertoyExport {

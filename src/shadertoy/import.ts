@@ -30,6 +30,8 @@ const isObj = (v: unknown): v is Record<string, unknown> => typeof v === 'object
 const str = (v: unknown): string | undefined => (typeof v === 'string' ? v : undefined);
 const HAS_MAIN_IMAGE = /\bvoid\s+mainImage\s*\(/;
 const PASS_NAMES: Record<string, string> = { buffer: 'a Buffer pass', sound: 'a Sound pass', cubemap: 'a Cubemap pass' };
+/** Quoted input stays short in messages, however long the field it came from. */
+const clip = (s: string, n = 40): string => (s.length > n ? `${s.slice(0, n)}…` : s);
 
 export function parseShadertoy(text: unknown): ImportResult {
   if (typeof text !== 'string') return fail('Import expects text: Shadertoy code or a Shadertoy JSON file.');
@@ -69,13 +71,14 @@ function parseJson(t: string): ImportResult {
     if (!isObj(p)) return fail(`renderpass[${i}] is not an object.`);
     const type = str(p.type) ?? '';
     const code = p.code;
-    if (typeof code !== 'string') return fail(`renderpass[${i}] (${type || 'untyped'}) has no code string.`);
+    if (typeof code !== 'string') return fail(`renderpass[${i}] (${clip(type) || 'untyped'}) has no code string.`);
     if (type === 'image') image = p;
     else if (type === 'common') common = code;
-    else unsupported.push(`${PASS_NAMES[type] ?? `a pass of type "${type}"`} ("${str(p.name) ?? `#${i}`}")`);
+    else unsupported.push(`${PASS_NAMES[type] ?? `a pass of type "${clip(type)}"`} ("${clip(str(p.name) ?? `#${i}`)}")`);
   }
   if (unsupported.length > 0) {
-    return fail(`Multipass shaders are not supported yet: this one has ${unsupported.join(', ')}. Only an Image pass (plus Common) can be imported.`);
+    const more = unsupported.length > 3 ? ` and ${unsupported.length - 3} more` : '';
+    return fail(`Multipass shaders are not supported yet: this one has ${unsupported.slice(0, 3).join(', ')}${more}. Only an Image pass (plus Common) can be imported.`);
   }
   if (!image) return fail('The JSON has no Image pass.');
   const code = image.code as string;
@@ -88,8 +91,8 @@ function parseJson(t: string): ImportResult {
     if (!isObj(inp)) return fail(`Image input #${i} is not an object.`);
     const ctype = str(inp.ctype) ?? str(inp.type) ?? '';
     const channel = Number(inp.channel);
-    if (!Number.isInteger(channel) || channel < 0 || channel > 3) return fail(`Image input #${i} has channel ${String(inp.channel)}; expected 0..3.`);
-    if (ctype !== 'texture') return fail(`iChannel${channel} is a ${ctype || 'typeless'} input; only textures are supported (no buffers, cubemaps, keyboard, video, webcam or sound).`);
+    if (!Number.isInteger(channel) || channel < 0 || channel > 3) return fail(`Image input #${i} has channel ${clip(String(inp.channel))}; expected 0..3.`);
+    if (ctype !== 'texture') return fail(`iChannel${channel} is a ${clip(ctype) || 'typeless'} input; only textures are supported (no buffers, cubemaps, keyboard, video, webcam or sound).`);
     const src = str(inp.src) ?? str(inp.filepath) ?? str(inp.id) ?? '';
     const sampler = isObj(inp.sampler) ? inp.sampler : {};
     const f = str(sampler.filter);
