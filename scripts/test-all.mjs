@@ -2,13 +2,16 @@
 // (Playwright on headless Chromium). Ends with one summary line over both runners, and fails when
 // anything failed or when no test ran at all.
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 
 const run = (cmd, args, env = {}) =>
   spawnSync(cmd, args, { stdio: 'inherit', env: { ...process.env, ...env } }).status ?? 1;
 
 mkdirSync('test-results', { recursive: true });
-const UNIT = 'test-results/unit.json';
+// outside test-results/: Playwright empties that folder when it starts
+const UNIT = join(mkdtempSync(join(tmpdir(), 'texture-lab-unit-')), 'unit.json');
 const E2E = 'test-results/e2e.json';
 for (const f of [UNIT, E2E]) rmSync(f, { force: true });
 
