@@ -121,3 +121,14 @@ export function mipLevels(img: Rgba): Float32Array {
   for (let i = 0; i < out.length; i++) out[i] = mipLevelOf(img.data[i * 4] ?? 0, img.data[i * 4 + 1] ?? 0, img.data[i * 4 + 2] ?? 0);
   return out;
 }
+
+/** Pixels where two view=mip images disagree on the level by more than `tol` levels (a colour jump where a level can't be read). */
+export function levelMismatch(a: Rgba, b: Rgba, tol: number): Mask {
+  const la = mipLevels(a);
+  const lb = mipLevels(b);
+  return Uint8Array.from(la, (x, i) => {
+    const y = lb[i] ?? NaN;
+    if (Number.isNaN(x) || Number.isNaN(y)) return pixelDiff(a, b, i) > 64 ? 1 : 0;
+    return Math.abs(x - y) > tol ? 1 : 0;
+  });
+}

@@ -5,7 +5,6 @@ import type { Page } from '@playwright/test';
 import { MAPPING } from '../src/registry/mapping';
 import { CANVAS_ONLY, SMALL, expect, expectRendered, openLab, test } from './fixtures';
 import {
-  type Mask,
   type Rgba,
   and,
   channel,
@@ -13,6 +12,7 @@ import {
   diffMask,
   dilate,
   edgeMask,
+  levelMismatch,
   maskOf,
   mipLevels,
   not,
@@ -218,17 +218,6 @@ test('gradients: texture() differs from textureGrad() on the axis-switch lines a
   );
   expect(consoleErrors).toEqual([]);
 });
-
-/** Pixels where two view=mip images disagree on the level (by more than `tol` levels; colour jump where a level can't be read). */
-function levelMismatch(a: Rgba, b: Rgba, tol: number): Mask {
-  const la = mipLevels(a);
-  const lb = mipLevels(b);
-  return Uint8Array.from(la, (x, i) => {
-    const y = lb[i] ?? NaN;
-    if (Number.isNaN(x) || Number.isNaN(y)) return pixelDiff(a, b, i) > 64 ? 1 : 0;
-    return Math.abs(x - y) > tol ? 1 : 0;
-  });
-}
 
 test('ray-differentials: analytic gets markedly fewer silhouette pixels wrong than hardware (vs a supersampled reference)', async ({ page, consoleErrors }) => {
   await openLab(page, `technique=ray-differentials&t=2&left=same&view=mip&${SMALL}`);

@@ -35,3 +35,16 @@ describe('GPU report section', () => {
     expect(once.indexOf(END)).toBeGreaterThan(once.indexOf(START));
   });
 });
+
+describe('GPU verdicts in the claims table', () => {
+  it('annotates rows 3 and 8 of the claims table only, idempotently', async () => {
+    // @ts-expect-error: plain ES module
+    const { annotateClaims, gpuSummary: summarize } = await import('../scripts/gpu/gpu-section.mjs');
+    const s = summarize([[{ renderer: 'GPU Y/PCIe', version: 'v', width: 8, height: 8 }, { technique: 'biplanar', ms: [1] }, { technique: 'triplanar', ms: [2] }]]);
+    const report = "## 2. Other\n\n| 8 | not a claim |\n\n## 6. The seed's claims\n\n| 3 | c | m | **x** |\n| 8 | c | m | **y** |\n";
+    const once = annotateClaims(report, s);
+    expect(once).toContain('| 8 | not a claim |');
+    expect(once).toMatch(/\| 3 \| c \| m \| \*\*x\*\* · on the GPU \(GPU Y\): \*\*confirmed on this GPU\*\*/);
+    expect(annotateClaims(once, s)).toBe(once);
+  });
+});

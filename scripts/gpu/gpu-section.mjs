@@ -36,20 +36,34 @@ export function gpuSummary(runs, info = '') {
     sizes.push({ width: head.width, height: head.height, rows });
   }
   sizes.sort((a, b) => a.width - b.width);
-  return { renderer, version, info: info.trim(), sizes, claims: gpuClaims(sizes) };
+  // the harness's progress lines say nothing about the machine
+  const facts = info.split('\n').filter((l) => l.trim() && !/^compiling /.test(l)).join('\n');
+  return { renderer, version, info: facts, sizes, claims: gpuClaims(sizes) };
 }
 
 const rel = (a, b) => (a && b ? a / b - 1 : NaN);
 const pct = (x) => `${x >= 0 ? '+' : ''}${(x * 100).toFixed(1)}%`;
 
 export function gpuClaims(sizes) {
-  const c3 = sizes.map((s) => ({ size: `${s.width}x${s.height}`, d: rel(s.rows.biplanar?.medianMs, s.rows.triplanar?.medianMs), bi: s.rows.biplanar?.medianMs, tri: s.rows.triplanar?.medianMs }));
+  const c3 = sizes.map((s) => {
+    const u = s.rows.untextured?.medianMs;
+    const bi = s.rows.biplanar?.medianMs;
+    const tri = s.rows.triplanar?.medianMs;
+    // the texturing cost alone: the technique's time above the untextured scene's
+    return { size: `${s.width}x${s.height}`, d: rel(bi, tri), bi, tri, dTex: u !== undefined ? rel(bi - u, tri - u) : NaN };
+  });
   const faster = c3.every((x) => x.d < -SAME);
   const slower = c3.every((x) => x.d > SAME);
   const claim3 = {
     claim: 'Biplanar is faster where the GPU is bandwidth-limited',
-    measurement: c3.map((x) => `${x.size}: biplanar ${x.bi?.toFixed(3)} ms vs triplanar ${x.tri?.toFixed(3)} ms (${pct(x.d)})`).join('; '),
-    verdict: faster ? 'confirmed (faster at every size)' : slower ? 'contradicted (slower at every size)' : `not distinguishable here (within ±${SAME * 100}% or mixed)`,
+    measurement: c3
+      .map((x) => `${x.size}: biplanar ${x.bi?.toFixed(3)} ms vs triplanar ${x.tri?.toFixed(3)} ms (${pct(x.d)}; texturing cost alone ${pct(x.dTex)})`)
+      .join('; '),
+    verdict: faster
+      ? 'confirmed on this GPU: biplanar is faster at every size (that this GPU is bandwidth-limited on a 512² texture is not shown: it is the fetch count that differs)'
+      : slower
+        ? 'contradicted on this GPU: biplanar is slower at every size'
+        : `not distinguishable on this GPU (within ±${SAME * 100}% or mixed)`,
   };
   const methods = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual'];
   const c8 = sizes.map((s) => {
@@ -100,4 +114,27 @@ export function spliceGpuSection(report, section) {
   const b = report.indexOf(END);
   if (a >= 0 && b > a) return report.slice(0, a) + section.trimEnd() + report.slice(b + END.length);
   return `${report.trimEnd()}\n\n${section}`;
+}
+
+/**
+ * Put the GPU verdicts of claims 3 and 8 beside the SwiftShader ones in the report's claims table
+ * (rows "| 3 | …" and "| 8 | …"). Idempotent: an earlier annotation is replaced.
+ */
+export function annotateClaims(report, summary) {
+  const gpu = summary.renderer.replace(/\/.*$/, '');
+  const byRow = { 3: summary.claims[0], 8: summary.claims[1] };
+  let inClaims = false;
+  return report
+    .split('\n')
+    .map((line) => {
+      if (/^## /.test(line)) inClaims = /seed's claims/.test(line);
+      const m = inClaims ? /^\| ([38]) \|/.exec(line) : null;
+      const c = m && byRow[m[1]];
+      if (!c) return line;
+      const cells = line.split(' | ');
+      const last = cells[cells.length - 1].replace(/ · on the GPU.*$/, '').replace(/ \|$/, '');
+      cells[cells.length - 1] = `${last} · on the GPU (${gpu}): **${c.verdict.split(':')[0]}** (see the GPU section) |`;
+      return cells.join(' | ');
+    })
+    .join('\n');
 }

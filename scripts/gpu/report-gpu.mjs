@@ -16,7 +16,7 @@ import { PNG } from 'pngjs';
 import { chromium } from 'playwright-core';
 import { createServer } from 'vite';
 import { GPU_ARGS, chromiumPath } from '../chromium.mjs';
-import { gpuSummary, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
+import { annotateClaims, gpuSummary, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
 
 const OUT = '.gpu';
 const PAYLOAD = join(OUT, 'payload');
@@ -85,7 +85,7 @@ function ingest(dir) {
   const summary = gpuSummary(runs, info);
   writeFileSync('docs/report-gpu.json', `${JSON.stringify(summary, null, 2)}\n`);
   const report = existsSync('docs/report.md') ? readFileSync('docs/report.md', 'utf8') : '# Report\n';
-  writeFileSync('docs/report.md', spliceGpuSection(report, renderGpuSection(summary)));
+  writeFileSync('docs/report.md', annotateClaims(spliceGpuSection(report, renderGpuSection(summary)), summary));
   console.log(`wrote docs/report-gpu.json and the GPU section of docs/report.md (${summary.renderer})`);
 }
 

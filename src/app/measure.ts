@@ -5,7 +5,7 @@ import { rendererName } from '../gl/context';
 import { RenderTarget } from '../gl/targets';
 import { GpuTimer, type TimingMethod, type TimingSummary, summarize } from '../gl/timer';
 import { psnr, ssim } from '../metrics/image-metrics';
-import { carryOver, coerce } from '../params';
+import { type ParamValues, carryOver, coerce } from '../params';
 import { ONE_FETCH_BASELINE, UNTEXTURED } from '../registry/baselines';
 import { type Technique, findTechnique } from '../techniques';
 import type { App, ProgramRun } from './app';
@@ -57,6 +57,11 @@ export interface MeasureOptions {
    * take its own defaults for the parameters the current one lacks).
    */
   params?: Record<string, Record<string, unknown>>;
+  /**
+   * Called with each technique's image and its reference (RGBA8, bottom-up) as they are compared:
+   * lets a caller in the page (the report) add region metrics without rendering either again.
+   */
+  onReference?: (technique: string, params: Readonly<ParamValues>, image: Uint8Array, reference: Uint8Array) => void;
 }
 
 const nextFrame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
@@ -163,6 +168,7 @@ export async function measure(app: App, opts: MeasureOptions = {}): Promise<Meas
         const ref = await referencePixels(app, r, n);
         const img = images[i] ?? new Uint8Array(0);
         row.reference = { psnr: psnr(img, ref), ssim: ssim(img, ref, width, height) };
+        opts.onReference?.(r.tech.slug, r.params, img, ref);
       }
       rows.push(row);
     }

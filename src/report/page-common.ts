@@ -1,0 +1,65 @@
+// Shared by the report's in-page modules (page*.ts): showing a state, probes, the scene-axes keys,
+// the references the cost table rendered (reused when a later section asks for the same state).
+import type { Lab } from '../app/lab-api';
+import { type Mask, and, channel, dilate, edgeMask, maskOf, not } from '../../e2e/images';
+
+export interface Img {
+  width: number;
+  height: number;
+  data: Uint8Array;
+}
+
+/** Show a technique with these parameters (over a fixed view) and return the canvas. */
+export async function show(lab: Lab, technique: string, params: Record<string, unknown>): Promise<Img> {
+  await lab.set({ technique, params });
+  const errors = lab.errors();
+  if (errors.length > 0) throw new Error(`${technique}: ${errors[0]?.file}:${errors[0]?.line}: ${errors[0]?.message}`);
+  return lab.pixels();
+}
+
+export function probe(lab: Lab, slug: string, params: Record<string, unknown> = {}): Img {
+  const r = lab.probe(slug, params);
+  if (r.errors.length > 0) throw new Error(`probe ${slug}: ${r.errors[0]?.message}`);
+  return r;
+}
+
+/** Object id of the sphere in the scene-axes probe (shaders/lib/scene/sdf.glsl). */
+export const ID_SPHERE = 2;
+
+/** Per-pixel keys of the scene-axes probe: biplanar (major, median) code, object id, axis-aligned normal. */
+export function axes(lab: Lab): { planes: Uint8Array; id: Uint8Array; aligned: Mask; textured: Mask } {
+  const img = probe(lab, 'scene-axes');
+  const id = channel(img, 1);
+  return { planes: channel(img, 0), id, aligned: maskOf(channel(img, 2), (v) => v > 127), textured: maskOf(id, (v) => v > 0) };
+}
+
+/** References the table rendered, by technique, with the parameters they were rendered with. */
+export const references = new Map<string, { key: string; data: Uint8Array }>();
+export const paramKey = (p: Readonly<Record<string, unknown>>): string => JSON.stringify(Object.entries(p).sort(([a], [b]) => a.localeCompare(b)));
+
+/** The reference of the current state: the table's if it rendered exactly this one, else a new one. */
+export async function reference(lab: Lab): Promise<Uint8Array> {
+  const s = lab.state();
+  const hit = references.get(s.technique);
+  return hit && hit.key === paramKey(s.params) ? hit.data : (await lab.reference()).data;
+}
+
+/** Textured pixels away from every object-id edge: where only texture filtering can differ from the reference. */
+export function interiorMask(lab: Lab, w: number, h: number): Mask {
+  const ax = axes(lab);
+  return and(ax.textured, not(dilate(edgeMask(ax.id, w, h), w, h, 1)));
+}
+
+/** RGBA8 rows bottom-up (GL) as a PNG data URL, through a 2D canvas. */
+export function pngDataUrl(data: Uint8Array, width: number, height: number): string {
+  const c = document.createElement('canvas');
+  c.width = width;
+  c.height = height;
+  const rows = new Uint8ClampedArray(data.length);
+  const stride = width * 4;
+  for (let y = 0; y < height; y++) rows.set(data.subarray((height - 1 - y) * stride, (height - y) * stride), y * stride);
+  c.getContext('2d')?.putImageData(new ImageData(rows, width, height), 0, 0);
+  return c.toDataURL('image/png');
+}
+
+export { levelMismatch } from '../../e2e/images';

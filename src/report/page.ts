@@ -1,0 +1,43 @@
+// The report's measurements that run INSIDE the lab page: the driver imports this module there
+// through the dev server and calls its exports with window.lab. Here: the cost table and the
+// reference's convergence; page-mapping.ts, page-weights.ts and page-tiling.ts hold the rest. They
+// render the fixed views, build the masks e2e/mapping.spec.ts measures in (scene-axes probe) and
+// compute region metrics; pixels never leave the page, only numbers (and two PNGs) come back.
+import type { Lab } from '../app/lab-api';
+import { psnr, ssim } from '../metrics/image-metrics';
+import { interiorMask, paramKey, pngDataUrl, reference, references, show } from './page-common';
+import { regionMetrics } from './regions';
+import { type Region, VIEWS } from './types';
+
+export { blendRows, gradients, rayDifferentials } from './page-mapping';
+export { tiling } from './page-tiling';
+export { weights } from './page-weights';
+
+/** The cost table (lab.measure over every technique, orbit view), plus the error away from silhouettes. */
+export async function table(lab: Lab, slugs: string[], draws: number, params: Record<string, Record<string, unknown>>) {
+  const { width: w, height: h } = await show(lab, 'triplanar', { ...VIEWS.orbit, view: 'shaded', k: 8 });
+  const interior = interiorMask(lab, w, h);
+  const regions: Record<string, Region> = {};
+  const measurement = await lab.measure({
+    techniques: slugs,
+    draws,
+    reference: true,
+    params,
+    onReference: (slug, p, img, ref) => {
+      references.set(slug, { key: paramKey(p), data: ref });
+      regions[slug] = regionMetrics(img, ref, w, h, interior);
+    },
+  });
+  return { measurement, interior: regions };
+}
+
+/** How converged the reference is: N/2 x N/2 rays against N x N (triplanar, orbit view); and the latter as a PNG. */
+export async function convergence(lab: Lab, n: number): Promise<{ n: number; half: number; psnr: number; ssim: number; png: string }> {
+  const half = Math.max(1, Math.round(n / 2));
+  const { width: w, height: h } = await show(lab, 'triplanar', { ...VIEWS.orbit, view: 'shaded', k: 8, samples: n });
+  const full = await reference(lab);
+  await show(lab, 'triplanar', { samples: half });
+  const a = (await lab.reference()).data;
+  await show(lab, 'triplanar', { samples: n });
+  return { n, half, psnr: psnr(a, full), ssim: ssim(a, full, w, h), png: pngDataUrl(full, w, h) };
+}

@@ -1,0 +1,41 @@
+// PSNR and SSIM over a region of the image (a mask), consistent with the whole-image metrics of
+// metrics/image-metrics.ts: PSNR over the RGB of the masked pixels; SSIM as the mean of ssim.js's
+// SSIM map (same library, same defaults) over the windows centred on masked pixels. With an
+// all-true mask both equal the whole-image values. Pure code.
+import { ssim as ssimJs } from 'ssim.js';
+import { maskPixels, psnr } from '../metrics/image-metrics';
+import type { Region } from './types';
+
+type Px = Uint8Array | Uint8ClampedArray;
+
+/** The SSIM map of two RGBA8 images and the pixel each map entry is centred on. */
+export function ssimMap(a: Px, b: Px, width: number, height: number): { data: ArrayLike<number>; width: number; height: number; scale: number; offset: number } {
+  const img = (d: Px) => ({ data: new Uint8ClampedArray(d.buffer, d.byteOffset, d.byteLength), width, height });
+  const m = ssimJs(img(a), img(b)).ssim_map;
+  // ssim.js may downsample large images first (Wang et al.'s "original" rule); windows are 11 px
+  const scale = Math.max(1, Math.round(width / (m.width + 10)));
+  return { data: m.data, width: m.width, height: m.height, scale, offset: 5 };
+}
+
+/** PSNR and SSIM of a against b over the pixels where mask is non-zero (NaN when empty). */
+export function regionMetrics(a: Px, b: Px, width: number, height: number, mask?: ArrayLike<number>): Region {
+  const inMask = (p: number): boolean => (mask ? Boolean(mask[p]) : true);
+  let pixels = 0;
+  for (let p = 0; p < width * height; p++) if (inMask(p)) pixels++;
+  if (pixels === 0) return { pixels, psnr: NaN, ssim: NaN };
+  const pa = mask ? maskPixels(Uint8Array.from(a), inMask) : a;
+  const pb = mask ? maskPixels(Uint8Array.from(b), inMask) : b;
+  const map = ssimMap(a, b, width, height);
+  let sum = 0;
+  let n = 0;
+  for (let y = 0; y < map.height; y++) {
+    for (let x = 0; x < map.width; x++) {
+      const cx = Math.min(width - 1, (x + map.offset) * map.scale);
+      const cy = Math.min(height - 1, (y + map.offset) * map.scale);
+      if (!inMask(cy * width + cx)) continue;
+      sum += map.data[y * map.width + x] ?? 0;
+      n++;
+    }
+  }
+  return { pixels, psnr: psnr(pa, pb), ssim: n > 0 ? sum / n : NaN };
+}
