@@ -139,7 +139,7 @@ function main(): void {
         (e: Error) => showMeasurement(el, `Measure: ${e.message}`),
       );
     },
-  });
+  }, byId('panel'));
   const updateSplit = createSplitOverlay(byId('viewport'), canvas, app);
   const urlChanged = syncUrl(app);
   const legend = byId('legend');

@@ -28,6 +28,9 @@ export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElem
     labelA.style.left = `${r.left - v.left + 8}px`;
     labelA.style.top = labelB.style.top = `${r.top - v.top + r.height - 28}px`;
     labelB.style.left = `${x + 8}px`;
+    // each label stays on its own side of the divider
+    labelA.style.maxWidth = diff ? `${r.width - 16}px` : `${Math.max(40, app.compositor.split * r.width - 16)}px`;
+    labelB.style.maxWidth = `${Math.max(40, (1 - app.compositor.split) * r.width - 16)}px`;
     divider.style.left = `${x - 3}px`;
     divider.style.top = `${r.top - v.top}px`;
     divider.style.height = `${r.height}px`;

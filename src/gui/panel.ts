@@ -31,8 +31,10 @@ export interface PanelActions {
   measure(): void;
 }
 
-export function createPanel(app: App, actions: PanelActions): Panel {
-  const gui = new GUI({ title: 'Texture Lab' });
+/** `container`: the page's side column; the panel never covers the canvas. */
+export function createPanel(app: App, actions: PanelActions, container: HTMLElement): Panel {
+  const gui = new GUI({ title: 'Texture Lab', container, width: 270 });
+  container.hidden = !app.gui;
   const pick = { technique: app.tech.slug };
   const options = (): Record<string, string> => Object.fromEntries(allTechniques().map((t) => [t.title, t.slug]));
   const onPick = (slug: string): void => void app.setTechnique(slug);
