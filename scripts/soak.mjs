@@ -41,7 +41,8 @@ const quantile = (xs, q) => {
 };
 const mb = (b) => (b / 1e6).toFixed(2);
 
-const server = await createServer({ server: { port: PORT, strictPort: true, host: '127.0.0.1', hmr: false, watch: null } // edits elsewhere must not reload the soaking page, logLevel: 'error' });
+// no HMR or file watching: edits elsewhere must not reload the soaking page
+const server = await createServer({ server: { port: PORT, strictPort: true, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'error' });
 await server.listen();
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: [...GPU_ARGS, '--enable-precise-memory-info', '--js-flags=--expose-gc'] });
 const errors = { page: [], console: [], compile: [], frozen: [] };
