@@ -25,6 +25,13 @@ await server.listen();
 const base = 'http://127.0.0.1:5310/';
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: GPU_ARGS });
 const original = readFileSync(FILE, 'utf8');
+// the benchmark rewrites a shipped shader: put it back however the run ends
+for (const sig of ['SIGINT', 'SIGTERM']) {
+  process.on(sig, () => {
+    writeFileSync(FILE, original);
+    process.exit(130);
+  });
+}
 
 try {
   const page = await browser.newPage({ viewport: { width: 800, height: 500 } });
