@@ -16,7 +16,7 @@ import { PNG } from 'pngjs';
 import { chromium } from 'playwright-core';
 import { createServer } from 'vite';
 import { GPU_ARGS, chromiumPath } from '../chromium.mjs';
-import { annotateClaims, gpuSummary, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
+import { annotateClaims, gpuSummary, renderChromium, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
 
 const OUT = '.gpu';
 const PAYLOAD = join(OUT, 'payload');
@@ -83,9 +83,15 @@ function ingest(dir) {
     .map((f) => readFileSync(join(dir, f), 'utf8').split('\n').filter(Boolean).map((l) => JSON.parse(l)));
   if (runs.length === 0) throw new Error(`ingest: no gpu-*.jsonl in ${dir}`);
   const summary = gpuSummary(runs, info);
+  // the headless-Chromium attempts of the same session, if any (.gpuprobe, see README)
+  const triesFile = join(dir, 'chromium-tries.json');
+  const tries = existsSync(triesFile) ? JSON.parse(readFileSync(triesFile, 'utf8')) : [];
+  const measures = readdirSync(dir).filter((f) => /^chromium-.*-\d+x\d+\.json$/.test(f)).map((f) => JSON.parse(readFileSync(join(dir, f), 'utf8')));
+  summary.chromium = tries;
+  summary.chromiumLines = renderChromium(tries, measures);
   writeFileSync('docs/report-gpu.json', `${JSON.stringify(summary, null, 2)}\n`);
   const report = existsSync('docs/report.md') ? readFileSync('docs/report.md', 'utf8') : '# Report\n';
-  writeFileSync('docs/report.md', annotateClaims(spliceGpuSection(report, renderGpuSection(summary)), summary));
+  writeFileSync('docs/report.md', annotateClaims(spliceGpuSection(report, renderGpuSection(summary, tries)), summary));
   console.log(`wrote docs/report-gpu.json and the GPU section of docs/report.md (${summary.renderer})`);
 }
 
