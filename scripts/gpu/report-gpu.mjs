@@ -88,8 +88,8 @@ function ingest(dir) {
   const tries = existsSync(triesFile) ? JSON.parse(readFileSync(triesFile, 'utf8')) : [];
   const measures = readdirSync(dir).filter((f) => /^chromium-.*-\d+x\d+\.json$/.test(f)).map((f) => JSON.parse(readFileSync(join(dir, f), 'utf8')));
   summary.chromium = tries;
-  summary.chromiumLines = renderChromium(tries, measures);
   writeFileSync('docs/report-gpu.json', `${JSON.stringify(summary, null, 2)}\n`);
+  summary.chromiumLines = renderChromium(tries, measures);
   const report = existsSync('docs/report.md') ? readFileSync('docs/report.md', 'utf8') : '# Report\n';
   writeFileSync('docs/report.md', annotateClaims(spliceGpuSection(report, renderGpuSection(summary, tries)), summary));
   console.log(`wrote docs/report-gpu.json and the GPU section of docs/report.md (${summary.renderer})`);
