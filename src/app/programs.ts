@@ -32,6 +32,7 @@ export class Programs {
   private readonly cache = new Map<string, twgl.ProgramInfo>();
   /** Programs in use besides `current` (the B side, the reference): never evicted. */
   pinned: ReadonlySet<twgl.ProgramInfo> = new Set();
+  private readonly memo = new WeakMap<ReadonlyMap<string, string>, Map<string, Compiled>>();
 
   /** `version` continues from `startVersion` (a context restore makes a new Programs). */
   constructor(
@@ -60,6 +61,19 @@ export class Programs {
    * shares the cache, leaves `current`, `errors` and `version` alone, returns the errors as data.
    */
   compile(tech: Technique, sources: ReadonlyMap<string, string>, opts: { reference?: boolean } = {}): Compiled {
+    // called every frame for the B side and the reference: assemble the source only when the
+    // sources changed (the workspace hands out a new map then), and never for an evicted program
+    let memo = this.memo.get(sources);
+    if (!memo) this.memo.set(sources, (memo = new Map()));
+    const key = `${tech.slug}\n${tech.file}\n${opts.reference ? 'ref' : ''}`;
+    const seen = memo.get(key);
+    if (seen && (!seen.info || this.cache.get(seen.code) === seen.info)) return seen;
+    const out = this.compileUncached(tech, sources, opts);
+    memo.set(key, out);
+    return out;
+  }
+
+  private compileUncached(tech: Technique, sources: ReadonlyMap<string, string>, opts: { reference?: boolean }): Compiled {
     const frag = buildFragment(tech.file, (p) => sources.get(p), tech.params, {
       before: tech.common ? [tech.common] : [],
       plain: tech.user,
