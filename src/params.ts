@@ -113,4 +113,5 @@ export function glslFloat(v: number): string {
   return s.includes('e') ? v.toFixed(8) : s;
 }
 
-const clip = (s: string): string => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
+/** Untrusted input quoted in a warning, cut to a readable length. */
+export const clip = (s: string): string => (s.length > 40 ? `${s.slice(0, 40)}…` : s);

@@ -3,7 +3,7 @@
 // beside the untextured scene, PSNR/SSIM against the ground-truth reference, and A against B.
 import { rendererName } from '../gl/context';
 import { RenderTarget } from '../gl/targets';
-import { GpuTimer, type TimingMethod, type TimingSummary, summarize } from '../gl/timer';
+import { GpuTimer, type TimingMethod, type TimingSummary, nextFrame, summarize } from '../gl/timer';
 import { psnr, ssim } from '../metrics/image-metrics';
 import { type ParamValues, carryOver, coerce } from '../params';
 import { ONE_FETCH_BASELINE, UNTEXTURED } from '../registry/baselines';
@@ -64,7 +64,6 @@ export interface MeasureOptions {
   onReference?: (technique: string, params: Readonly<ParamValues>, image: Uint8Array, reference: Uint8Array) => void;
 }
 
-const nextFrame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
 
 /** Exact fetch counts from the u_probe read-out (r = fetches, g = textured, b = albedo not finite). */
 export function fetchStats(app: App, run?: ProgramRun): FetchStats {

@@ -1,6 +1,6 @@
 // URL state: ?technique=<slug>&t=<seconds>&<param>=<value>&gui=0&size=<W>x<H>
 // Parsing never throws: unknown or invalid values fall back to defaults and say so in `warnings`.
-import { type ParamValues, coerce, defaults } from '../params';
+import { type ParamValues, clip, coerce, defaults } from '../params';
 import type { Technique } from '../techniques';
 
 export interface Size {
@@ -28,7 +28,6 @@ export interface ParsedUrl {
 
 const RESERVED = new Set(['technique', 't', 'gui', 'size', 'compare', 'split']);
 export const MAX_SIZE = 4096;
-const clip = (s: string): string => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
 
 export function parseSize(raw: string): Size | undefined {
   const m = /^(\d{1,5})x(\d{1,5})$/.exec(raw.trim());

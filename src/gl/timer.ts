@@ -5,7 +5,8 @@ import type { GL } from './context';
 
 export type TimingMethod = 'timer-query' | 'readpixels';
 
-const nextFrame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
+/** Resolves on the next animation frame (lets the page draw and the GPU catch up). */
+export const nextFrame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
 
 export class GpuTimer {
   private readonly ext: { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number } | null;

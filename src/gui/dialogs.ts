@@ -1,3 +1,4 @@
+import { button } from './dom';
 // Small modal dialogs: show text to copy (when the clipboard is not available), and the Shadertoy
 // import dialog (paste code or JSON, or pick a file). All text is set as text, never as HTML.
 function dialog(title: string): { d: HTMLDialogElement; body: HTMLDivElement; close: () => void } {
@@ -17,12 +18,6 @@ function dialog(title: string): { d: HTMLDialogElement; body: HTMLDivElement; cl
   return { d, body, close };
 }
 
-function button(label: string, onClick: () => void): HTMLButtonElement {
-  const b = document.createElement('button');
-  b.textContent = label;
-  b.addEventListener('click', onClick);
-  return b;
-}
 
 /** Copy to the clipboard, or show the text selected in a dialog where that is refused. */
 export async function copyText(title: string, text: string): Promise<'copied' | 'shown'> {
@@ -34,7 +29,7 @@ export async function copyText(title: string, text: string): Promise<'copied' | 
     const ta = document.createElement('textarea');
     ta.value = text;
     ta.readOnly = true;
-    body.append(ta, button('close', close));
+    body.append(ta, button('close', '', close));
     ta.select();
     return 'shown';
   }
@@ -72,6 +67,6 @@ export function openImportDialog(onImport: (text: string) => Promise<unknown>): 
     const f = file.files?.[0];
     if (f) f.text().then(run, () => (msg.textContent = `could not read ${f.name}`));
   });
-  body.append(hint, ta, file, msg, button('import', () => run(ta.value)), button('cancel', close));
+  body.append(hint, ta, file, msg, button('import', '', () => run(ta.value)), button('cancel', '', close));
   ta.focus();
 }

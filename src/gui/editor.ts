@@ -10,6 +10,7 @@ import { oneDark } from '@codemirror/theme-one-dark';
 import { basicSetup } from 'codemirror';
 import type { App } from '../app/app';
 import { resolveIncludes } from '../shaders/includes';
+import { button } from './dom';
 
 const DEBOUNCE_MS = 350;
 
@@ -81,13 +82,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     return r.files.length > 0 ? r.files : [t.file];
   };
 
-  const button = (label: string, title: string, onClick: () => void): HTMLButtonElement => {
-    const b = document.createElement('button');
-    b.textContent = label;
-    b.title = title;
-    b.addEventListener('click', onClick);
-    return b;
-  };
+
 
   // a tab shows the file name, with its folder where two files share a name
   const label = (f: string, all: readonly string[]): string => {
