@@ -45,9 +45,15 @@ test('saving shader files hot-swaps the program, keeps state, and reports errors
   const techSrc = readFileSync(TECH, 'utf8');
   const libSrc = readFileSync(LIB, 'utf8');
 
-  // 1. a changed technique file: new pixels, no reload, same time and parameters
+  // 1. a changed technique file: new pixels, no reload, same time and parameters. It is saved twice
+  //    20 ms apart, a broken version then the fixed one: the file watcher drops the second change
+  //    inside its 50 ms throttle, and the dev server's late-save guard must report it (the page may
+  //    not stay on the broken save)
+  write(TECH, withLineAt(techSrc, 12, '    float broken = ;'));
+  await new Promise((r) => setTimeout(r, 20));
   write(TECH, techSrc.replace('fragColor = sceneColor(h, albedo);', 'fragColor = sceneColor(h, albedo);\n    fragColor.rgb = 1.0 - fragColor.rgb;'));
   await expect.poll(() => version(page), { timeout: 20_000 }).toBeGreaterThan(v0);
+  expect(await errors(page)).toEqual([]);
   await page.evaluate(() => window.lab?.set({}));
   const inverted = await captureCanvas(page);
   expect(meanAbsDiff(good, inverted), 'inverted image differs').toBeGreaterThan(40);

@@ -4,19 +4,15 @@
 // same-origin requests. Node-only code, loaded by vite.config.ts; never part of the page bundle.
 import { lstatSync, realpathSync, writeFileSync } from 'node:fs';
 import type { IncomingMessage, ServerResponse } from 'node:http';
-import { dirname, isAbsolute, join, relative, resolve } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
 import type { Plugin } from 'vite';
+import { inside } from './paths.ts';
 import { SAVE_ROUTE } from './routes.ts';
 
 const MAX_BYTES = 512 * 1024;
 const SAFE = /^[A-Za-z0-9_-]+(\/[A-Za-z0-9_.-]+)*\.glsl$/;
 
 export type PathCheck = { ok: true; file: string } | { ok: false; reason: string };
-
-const inside = (root: string, p: string): boolean => {
-  const r = relative(root, p);
-  return r !== '' && !r.startsWith('..') && !isAbsolute(r);
-};
 
 /** Where `requested` (relative to shaders/) may be written, or why not. */
 export function checkShaderPath(shadersRoot: string, requested: unknown): PathCheck {
