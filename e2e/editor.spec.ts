@@ -121,3 +121,21 @@ test('a share link carries technique, parameters, time and the edited code', asy
   await broken.close();
   expect(consoleErrors).toEqual([]);
 });
+
+test('with the editor open the picture keeps its room, however long the code lines are', async ({ page, consoleErrors }) => {
+  // long comment lines once widened the editor to its content and squeezed the canvas to a sliver
+  for (const [width, height] of [[1400, 800], [1200, 700]] as const) {
+    await page.setViewportSize({ width, height });
+    await openLab(page, 'technique=tiling-voronoi&t=2');
+    await expect(page.locator('#editor')).toBeVisible();
+    const box = async (sel: string) => (await page.locator(sel).boundingBox())?.width ?? 0;
+    const editor = await box('#editor');
+    const canvas = await box('#view');
+    const panel = await box('#panel');
+    expect(editor, `editor at ${width}px`).toBeLessThanOrEqual(Math.min(0.4 * width, 640) + 1);
+    expect(canvas, `canvas at ${width}px`).toBeGreaterThanOrEqual(width - editor - panel - 2);
+    expect(canvas, `canvas at ${width}px`).toBeGreaterThan(0.35 * width);
+    expect(await page.evaluate(() => window.lab?.state().size.width)).toBe(Math.round(canvas));
+  }
+  expect(consoleErrors).toEqual([]);
+});
