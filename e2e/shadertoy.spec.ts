@@ -136,3 +136,46 @@ test('the dev-server write endpoint refuses paths outside shaders/ and cross-ori
   expect(cross.status()).toBe(403);
   expect((await request.get('/__lab/save')).status()).toBe(405);
 });
+
+test.describe('the copy buttons', () => {
+  test.use({ viewport: { width: 1400, height: 800 }, permissions: ['clipboard-read', 'clipboard-write'] });
+  const clipboard = (page: Page) => page.evaluate(() => navigator.clipboard.readText());
+
+  test('copy code and copy share link put the right text on the clipboard and say so; a refused clipboard shows the text instead', async ({ page, consoleErrors }) => {
+    await openLab(page, 'technique=biplanar&k=24&t=1.5');
+    await page.getByRole('button', { name: 'Shadertoy: copy code' }).click();
+    await expect(page.locator('#toast')).toContainText('Shadertoy code copied to the clipboard');
+    await expect(page.locator('#toast')).toContainText('Image tab');
+    const code = await page.evaluate(() => window.lab?.exportShadertoy().code);
+    expect(code).toContain('void mainImage');
+    expect(await clipboard(page)).toBe(code);
+
+    await page.getByRole('button', { name: 'copy share link' }).click();
+    await expect(page.locator('#toast')).toContainText('Share link copied to the clipboard');
+    const link = await clipboard(page);
+    expect(link.startsWith(new URL(page.url()).origin)).toBe(true);
+    await expect(page.locator('#toast')).toBeHidden({ timeout: 5_000 }); // it goes away by itself
+
+    // the link opens the same technique, parameters and time in a fresh page
+    const other = await page.context().newPage();
+    await other.goto(link);
+    await other.waitForFunction(() => window.lab !== undefined);
+    await other.evaluate(() => window.lab?.ready);
+    const s = await other.evaluate(() => window.lab?.state());
+    expect(s?.technique).toBe('biplanar');
+    expect(s?.params.k).toBe(24);
+    expect(s?.time).toBe(1.5);
+    await other.close();
+
+    // where the browser refuses the clipboard, the text is shown selected in a dialog to copy by hand
+    await page.evaluate(() => {
+      navigator.clipboard.writeText = () => Promise.reject(new DOMException('denied', 'NotAllowedError'));
+    });
+    await page.getByRole('button', { name: 'Shadertoy: copy code' }).click();
+    await expect(page.locator('dialog')).toContainText('Shadertoy code');
+    expect(await page.locator('dialog textarea').inputValue()).toBe(code);
+    await page.locator('dialog').getByRole('button', { name: 'close' }).click();
+    await expect(page.locator('dialog')).toHaveCount(0);
+    expect(consoleErrors).toEqual([]);
+  });
+});

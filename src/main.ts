@@ -128,7 +128,7 @@ function main(): void {
       if (r.ok) void copyText('Share link', r.url);
       else app.warn(r.message);
     },
-    copyShadertoyCode: () => void copyText('Shadertoy code (paste into a new shader’s Image tab)', exportCurrent(app).code),
+    copyShadertoyCode: () => void copyText('Shadertoy code', exportCurrent(app).code, 'paste it into a new shader’s Image tab'),
     downloadShadertoyJson: () => download(`${app.tech.slug}.shadertoy.json`, exportCurrent(app).json),
     openImport: () => openImportDialog(importText),
     measure: () => {

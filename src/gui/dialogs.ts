@@ -1,4 +1,5 @@
 import { button } from './dom';
+import { toast } from './toast';
 // Small modal dialogs: show text to copy (when the clipboard is not available), and the Shadertoy
 // import dialog (paste code or JSON, or pick a file). All text is set as text, never as HTML.
 function dialog(title: string): { d: HTMLDialogElement; body: HTMLDivElement; close: () => void } {
@@ -19,13 +20,17 @@ function dialog(title: string): { d: HTMLDialogElement; body: HTMLDivElement; cl
 }
 
 
-/** Copy to the clipboard, or show the text selected in a dialog where that is refused. */
-export async function copyText(title: string, text: string): Promise<'copied' | 'shown'> {
+/**
+ * Copy to the clipboard and say so, or show the text selected in a dialog where that is refused.
+ * `title` names what is copied ("Share link"); `hint`, if any, says what to do with it.
+ */
+export async function copyText(title: string, text: string, hint = ''): Promise<'copied' | 'shown'> {
   try {
     await navigator.clipboard.writeText(text);
+    toast(`${title} copied to the clipboard${hint ? ` — ${hint}` : ''}`);
     return 'copied';
   } catch {
-    const { body, close } = dialog(title);
+    const { body, close } = dialog(hint ? `${title} (${hint})` : title);
     const ta = document.createElement('textarea');
     ta.value = text;
     ta.readOnly = true;
