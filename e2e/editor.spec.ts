@@ -74,6 +74,16 @@ test('edits survive a reload, are marked, and "revert to file" restores the ship
 
 test('a library file opens in its own tab and its edits apply', async ({ page, consoleErrors }) => {
   await openLab(page, QUERY);
+  // tabs: the technique, then the files it includes itself (in its order), then deeper ones, dimmed
+  const tabs = await page.locator('#editor .tab').evaluateAll((ts) => ts.map((t) => ({ path: (t as HTMLElement).dataset.path, deep: t.classList.contains('deep') })));
+  expect(tabs.slice(0, 4)).toEqual([
+    { path: 'techniques/triplanar.glsl', deep: false },
+    { path: 'lib/scene/footprint.glsl', deep: false },
+    { path: 'lib/sample/triplanar.glsl', deep: false },
+    { path: 'lib/debug/scene-color.glsl', deep: false },
+  ]);
+  expect(tabs.length).toBeGreaterThan(6);
+  expect(tabs.slice(4).every((t) => t.deep)).toBe(true);
   await page.locator('#editor .tab', { hasText: 'sample/triplanar.glsl' }).click();
   await expect(page.locator('#editor .bar .path')).toHaveText('lib/sample/triplanar.glsl');
   const before = await captureCanvas(page);

@@ -52,6 +52,23 @@ describe('resolveIncludes', () => {
     }
   });
 
+  it('gives each file its fewest includes from the entry (the editor orders its tabs by it)', () => {
+    const files = {
+      'techniques/t.glsl': '#include "../lib/a.glsl"\n#include "../lib/b.glsl"',
+      'lib/a.glsl': '#include "b.glsl"\n#include "c.glsl"',
+      'lib/b.glsl': 'B',
+      'lib/c.glsl': '#include "d.glsl"',
+      'lib/d.glsl': 'D',
+    };
+    const r = resolveIncludes('techniques/t.glsl', lookupOf(files));
+    expect(r.files).toEqual(['techniques/t.glsl', 'lib/a.glsl', 'lib/b.glsl', 'lib/c.glsl', 'lib/d.glsl']);
+    // b is reached first through a (2 deep) but the technique includes it itself too: 1
+    expect(r.depths).toEqual([0, 1, 1, 2, 3]);
+    const common = resolveIncludes('techniques/t.glsl', lookupOf({ ...files, 'user/common.glsl': '#include "../lib/d.glsl"' }), 1, ['user/common.glsl']);
+    expect(common.files[0]).toBe('user/common.glsl');
+    expect(common.depths).toEqual([0, 1, 0, 1, 1, 2]);
+  });
+
   it('reports a missing include at the including file and line', () => {
     const r = resolveIncludes('t.glsl', lookupOf({ 't.glsl': 'x\ny\n#include "nope.glsl"' }));
     expect(r.errors).toEqual([{ file: 't.glsl', line: 3, message: expect.stringContaining('not found') }]);

@@ -76,13 +76,19 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   };
   const view = new EditorView({ state: stateFor(path), parent: host });
 
-  const files = (): string[] => {
+  /**
+   * The technique's files as tabs: the technique (and its Common part) first, then the files it
+   * includes itself, then theirs, and so on; `deep` marks what only other library files include.
+   */
+  const files = (): { path: string; deep: boolean }[] => {
     const t = app.tech;
     const r = resolveIncludes(t.file, (p) => app.workspace.sources().get(p), 1, t.common ? [t.common] : []);
-    return r.files.length > 0 ? r.files : [t.file];
+    if (r.files.length === 0) return [{ path: t.file, deep: false }];
+    return r.files
+      .map((f, i) => ({ path: f, depth: r.depths[i] ?? 0 }))
+      .sort((a, b) => a.depth - b.depth) // stable: include order within a depth
+      .map((f) => ({ path: f.path, deep: f.depth > 1 }));
   };
-
-
 
   // a tab shows the file name, with its folder where two files share a name
   const label = (f: string, all: readonly string[]): string => {
@@ -91,11 +97,12 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   };
 
   const renderTabs = (): void => {
-    const all = files();
+    const listed = files();
+    const all = listed.map((f) => f.path);
     tabs.replaceChildren(
-      ...all.map((f) => {
-        const b = button(`${label(f, all)}${app.workspace.modified(f) ? ' ●' : ''}`, f, () => show(f));
-        b.className = f === path ? 'tab active' : 'tab';
+      ...listed.map(({ path: f, deep }) => {
+        const b = button(`${label(f, all)}${app.workspace.modified(f) ? ' ●' : ''}`, deep ? `${f} (included by another library file)` : f, () => show(f));
+        b.className = `tab${f === path ? ' active' : ''}${deep ? ' deep' : ''}`;
         b.dataset.path = f;
         return b;
       }),
@@ -177,8 +184,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   };
 
   const refresh = (): void => {
-    const fs = files();
-    if (!fs.includes(path)) path = app.tech.file;
+    if (!files().some((f) => f.path === path)) path = app.tech.file;
     show(path);
     renderNotice();
   };

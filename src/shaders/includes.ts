@@ -18,6 +18,11 @@ export interface Resolved {
   code: string;
   /** files[i] is the file the compiler calls source string i + firstIndex. */
   files: string[];
+  /**
+   * depths[i]: the fewest includes between the entry (or a `before` file) and files[i]: 0 for those,
+   * 1 for what they include themselves, even where a library file included it first.
+   */
+  depths: number[];
   errors: SourceError[];
 }
 
@@ -46,6 +51,10 @@ export function joinPath(from: string, rel: string): string | null {
  */
 export function resolveIncludes(entry: string, lookup: SourceLookup, firstIndex = 1, before: readonly string[] = []): Resolved {
   const files: string[] = [];
+  const depthOf = new Map<string, number>();
+  const reached = (file: string, depth: number): void => {
+    depthOf.set(file, Math.min(depthOf.get(file) ?? depth, depth));
+  };
   const errors: SourceError[] = [];
   const done = new Set<string>();
   const stack: string[] = [];
@@ -56,6 +65,7 @@ export function resolveIncludes(entry: string, lookup: SourceLookup, firstIndex 
     if (text === undefined) return; // reported by the caller, which knows the including line
     const index = files.length + firstIndex;
     files.push(file);
+    reached(file, stack.length);
     done.add(file);
     stack.push(file);
     out.push(`#line 1 ${index}`);
@@ -76,7 +86,9 @@ export function resolveIncludes(entry: string, lookup: SourceLookup, firstIndex 
       } else if (stack.includes(target)) {
         const chain = [...stack.slice(stack.indexOf(target)), target].join(' -> ');
         errors.push({ ...where, message: `#include cycle: ${chain}` });
-      } else if (!done.has(target)) {
+      } else if (done.has(target)) {
+        reached(target, stack.length);
+      } else {
         if (lookup(target) === undefined) {
           errors.push({ ...where, message: `#include "${q[1]}": file not found (${target})` });
         } else {
@@ -93,5 +105,5 @@ export function resolveIncludes(entry: string, lookup: SourceLookup, firstIndex 
     if (lookup(file) === undefined) errors.push({ file, line: 0, message: `shader file not found: ${file}` });
     else if (!done.has(file)) visit(file);
   }
-  return { code: out.join('\n'), files, errors };
+  return { code: out.join('\n'), files, depths: files.map((f) => depthOf.get(f) ?? 0), errors };
 }
