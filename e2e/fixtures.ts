@@ -1,6 +1,7 @@
 // Shared e2e fixtures: open the lab at a URL and wait for its first complete frame, collect console
 // errors (every test fails on one), and measure the canvas.
 import { type Page, test as base, expect } from '@playwright/test';
+import type { Rgba } from './images';
 
 /** Console noise that is not an error of ours. */
 const HARMLESS = [/GPU stall due to ReadPixels/i, /Automatic fallback to software WebGL/i];
@@ -72,6 +73,27 @@ export async function canvasStats(page: Page): Promise<CanvasStats> {
 /** Mean absolute per-channel difference between the canvas now and an earlier capture. */
 export async function captureCanvas(page: Page): Promise<number[]> {
   return page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
+}
+
+/** The canvas as an image (rows bottom-up, GL order). */
+export async function canvas(page: Page): Promise<Rgba> {
+  return page.evaluate(() => {
+    const p = window.lab?.pixels();
+    if (!p) throw new Error('no lab');
+    return { width: p.width, height: p.height, data: Array.from(p.data) };
+  });
+}
+
+/** A hidden probe shader rendered with the current settings plus `params`; fails on its errors. */
+export async function probe(page: Page, slug: string, params: Record<string, unknown> = {}): Promise<Rgba> {
+  const r = await page.evaluate(([s, p]) => {
+    const x = window.lab?.probe(s as string, p as Record<string, unknown>);
+    if (!x) throw new Error('no lab');
+    return { width: x.width, height: x.height, data: Array.from(x.data), errors: x.errors, warnings: x.warnings };
+  }, [slug, params] as const);
+  expect(r.errors, `probe ${slug} errors`).toEqual([]);
+  expect(r.warnings, `probe ${slug} warnings`).toEqual([]);
+  return r;
 }
 
 export function meanAbsDiff(a: readonly number[], b: readonly number[]): number {

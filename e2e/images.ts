@@ -132,3 +132,43 @@ export function levelMismatch(a: Rgba, b: Rgba, tol: number): Mask {
     return Math.abs(x - y) > tol ? 1 : 0;
   });
 }
+
+export interface PairContrast {
+  /** Mean largest-channel difference over neighbour pairs whose keys differ (across a key edge). */
+  across: number;
+  /** The same over neighbour pairs with equal keys (the image's own texture contrast). */
+  within: number;
+  /** How many pairs went into `across`. */
+  pairs: number;
+}
+
+/**
+ * How much the image jumps across the edges of `key` compared with its ordinary pixel-to-pixel
+ * contrast, over the horizontal and vertical neighbour pairs whose both pixels are in `region`.
+ * A content seam along the key's edges gives across >> within; a seamless blend, across ~ within.
+ */
+export function pairContrast(img: Rgba, key: ArrayLike<number>, region: Mask): PairContrast {
+  const { width, height } = img;
+  let sa = 0;
+  let na = 0;
+  let sw = 0;
+  let nw = 0;
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = y * width + x;
+      if (!region[i]) continue;
+      for (const j of [x + 1 < width ? i + 1 : -1, y + 1 < height ? i + width : -1]) {
+        if (j < 0 || !region[j]) continue;
+        const d = Math.max(...[0, 1, 2].map((c) => Math.abs((img.data[i * 4 + c] ?? 0) - (img.data[j * 4 + c] ?? 0))));
+        if (key[i] !== key[j]) {
+          sa += d;
+          na++;
+        } else {
+          sw += d;
+          nw++;
+        }
+      }
+    }
+  }
+  return { across: na > 0 ? sa / na : 0, within: nw > 0 ? sw / nw : 0, pairs: na };
+}

@@ -3,9 +3,8 @@
 // pixels each derivative method gets wrong. Numbers go into the assertion messages and the log.
 import type { Page } from '@playwright/test';
 import { MAPPING } from '../src/registry/mapping';
-import { CANVAS_ONLY, SMALL, expect, expectRendered, openLab, test } from './fixtures';
+import { CANVAS_ONLY, SMALL, canvas, expect, expectRendered, openLab, probe, test } from './fixtures';
 import {
-  type Rgba,
   and,
   channel,
   count,
@@ -23,26 +22,6 @@ import {
 /** lab.set and wait for the frame. */
 async function set(page: Page, technique: string, params: Record<string, unknown>): Promise<void> {
   await page.evaluate(([t, p]) => window.lab?.set({ technique: t as string, params: p as Record<string, unknown> }), [technique, params] as const);
-}
-
-async function canvas(page: Page): Promise<Rgba> {
-  return page.evaluate(() => {
-    const p = window.lab?.pixels();
-    if (!p) throw new Error('no lab');
-    return { width: p.width, height: p.height, data: Array.from(p.data) };
-  });
-}
-
-/** A hidden probe shader rendered with the current settings plus `params`; fails on its errors. */
-async function probe(page: Page, slug: string, params: Record<string, unknown> = {}): Promise<Rgba> {
-  const r = await page.evaluate(([s, p]) => {
-    const x = window.lab?.probe(s as string, p as Record<string, unknown>);
-    if (!x) throw new Error('no lab');
-    return { width: x.width, height: x.height, data: Array.from(x.data), errors: x.errors, warnings: x.warnings };
-  }, [slug, params] as const);
-  expect(r.errors, `probe ${slug} errors`).toEqual([]);
-  expect(r.warnings, `probe ${slug} warnings`).toEqual([]);
-  return r;
 }
 
 const pct = (a: number, b: number): string => `${((100 * a) / Math.max(b, 1)).toFixed(1)}%`;

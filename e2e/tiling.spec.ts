@@ -2,7 +2,19 @@
 // giving back the plain repeat, no mip seam at tile borders, baselines, bad input.
 import type { Page } from '@playwright/test';
 import { TILING } from '../src/registry/tiling';
-import { CANVAS_ONLY, SMALL, captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test } from './fixtures';
+import { CANVAS_ONLY, SMALL, canvas, captureCanvas, expect, expectRendered, meanAbsDiff, openLab, probe, test } from './fixtures';
+import { count, maskOf, pairContrast } from './images';
+
+/** Object ids in the scene-axes probe (shaders/lib/scene/sdf.glsl). */
+const ID_SPHERE = 2;
+const ID_TORUS = 4;
+/**
+ * Jump across the axis-switch lines over the ordinary contrast (SwiftShader, 480x270, dist 5):
+ * dominant 2.89 (repeat) and 3.21 (virtual), biplanar 1.19 and 1.26 (what is left is the switch
+ * lines running along shading and silhouettes). The bounds sit between, with margin both ways.
+ */
+const RATIO_SEAM = 2.2;
+const RATIO_SEAMLESS = 1.5;
 
 /** Top view, 270 px for 9 world units at scale 0.5: one tile = 270 / (9 * 0.5) = 60 px exactly, 8 x 4.5 tiles. */
 const TOP = `camera=top&dist=9&t=2&${SMALL}`;
@@ -47,14 +59,54 @@ const periodicity = (page: Page) =>
 
 test('every tiling technique costs its fetches on every textured pixel: 1, 4, 9, 3', async ({ page, consoleErrors }) => {
   await openLab(page, `technique=tiling-repeat&${PERSPECTIVE}`);
+  const fetches = () => page.evaluate(() => window.lab?.fetches());
   for (const t of TILING) {
-    await set(page, t.slug, {});
-    const f = await page.evaluate(() => window.lab?.fetches());
-    const msg = `${t.slug}: ${JSON.stringify(f)}`;
+    // objects=dominant: one evaluation per pixel, the method's own count on ground and objects alike
+    await set(page, t.slug, { objects: 'dominant' });
+    const f = await fetches();
+    const msg = `${t.slug} objects=dominant: ${JSON.stringify(f)}`;
     expect(t.fetches, msg).toBe(FETCHES[t.slug]);
     expect(f?.pixels, msg).toBeGreaterThan(1000);
     expect(f?.mean, msg).toBe(t.fetches);
     expect(f?.max, msg).toBe(t.fetches);
+
+    // the default, objects=biplanar: the same count everywhere but in the objects' blend bands, where
+    // the method runs on the second plane too (exactly twice); those bands are a small share
+    await set(page, t.slug, { objects: 'biplanar' });
+    const b = await fetches();
+    console.log(`${t.slug} objects=biplanar: mean ${b?.mean.toFixed(3)}, max ${b?.max}`);
+    expect(b?.max, `${t.slug} objects=biplanar`).toBe(2 * t.fetches);
+    expect(b?.mean, `${t.slug} objects=biplanar`).toBeGreaterThan(t.fetches);
+    expect(b?.mean, `${t.slug} objects=biplanar`).toBeLessThan(1.1 * t.fetches);
+  }
+  // the top view is all ground: exactly the method's count, whichever way objects are mapped
+  await openLab(page, `technique=tiling-voronoi&${TOP}`);
+  expect(await fetches()).toMatchObject({ mean: 9, max: 9 });
+  expect(consoleErrors).toEqual([]);
+});
+
+test('objects=biplanar removes the content seam on curved objects that objects=dominant leaves', async ({ page, consoleErrors }) => {
+  // close to the sphere and the torus, whose normals sweep through every axis: with one plane per
+  // pixel the texture content jumps where the dominant axis switches (a hard edge in the picture);
+  // blending two planes turns the jump into a soft transition. Measured: the mean jump across the
+  // switch lines against the image's ordinary pixel-to-pixel contrast on the same objects.
+  await openLab(page, `technique=tiling-repeat&t=2&${SMALL}&dist=5&yaw=10&pitch=12`);
+  const { width, height, data } = await probe(page, 'scene-axes');
+  const ids = Uint8Array.from({ length: width * height }, (_, i) => data[i * 4 + 1] ?? 0);
+  const major = Uint8Array.from({ length: width * height }, (_, i) => Math.floor((data[i * 4] ?? 0) / 3));
+  const curved = maskOf(ids, (v) => v === ID_SPHERE || v === ID_TORUS);
+  expect(count(curved), 'sphere and torus in view').toBeGreaterThan(5000);
+  for (const slug of ['tiling-repeat', 'tiling-virtual']) {
+    const ratio: Record<string, number> = {};
+    for (const objects of ['dominant', 'biplanar']) {
+      await set(page, slug, { objects });
+      const c = pairContrast(await canvas(page), major, curved);
+      ratio[objects] = c.across / c.within;
+      console.log(`${slug} objects=${objects}: across the axis switch ${c.across.toFixed(1)} over ${c.pairs} pairs, within ${c.within.toFixed(1)}: ratio ${ratio[objects]?.toFixed(2)}`);
+      expect(c.pairs, `${slug}: pairs across the switch`).toBeGreaterThan(200);
+    }
+    expect(ratio.dominant, `${slug}: the dominant plane leaves a seam`).toBeGreaterThan(RATIO_SEAM);
+    expect(ratio.biplanar, `${slug}: the biplanar blend has none`).toBeLessThan(RATIO_SEAMLESS);
   }
   expect(consoleErrors).toEqual([]);
 });

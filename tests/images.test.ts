@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { count, dilate, edgeMask, mipLevelOf, quadMask } from '../e2e/images';
+import { count, dilate, edgeMask, mipLevelOf, pairContrast, quadMask } from '../e2e/images';
 import { MIP_COLORS } from '../src/mip-levels';
 
 describe('masks', () => {
@@ -12,6 +12,21 @@ describe('masks', () => {
     const e = edgeMask([0, 0, 0, 1, 1, 1], 6, 1);
     expect([...e]).toEqual([0, 0, 1, 1, 0, 0]);
     expect(count(dilate(e, 6, 1, 1))).toBe(4);
+  });
+});
+
+describe('pairContrast', () => {
+  const grey = (values: number[]) => ({ width: values.length, height: 1, data: values.flatMap((v) => [v, v, v, 255]) });
+  it('separates the jump across a key edge from the contrast inside the regions', () => {
+    // a ramp of 2 per pixel with a jump of 40 where the key changes (between x=2 and x=3)
+    const img = grey([0, 2, 4, 44, 46, 48]);
+    const key = [0, 0, 0, 1, 1, 1];
+    expect(pairContrast(img, key, new Uint8Array(6).fill(1))).toEqual({ across: 40, within: 2, pairs: 1 });
+  });
+  it('counts only pairs whose both pixels are in the region', () => {
+    const img = grey([0, 2, 4, 44, 46, 48]);
+    const r = pairContrast(img, [0, 0, 0, 1, 1, 1], Uint8Array.from([1, 1, 1, 0, 1, 1]));
+    expect(r).toEqual({ across: 0, within: 2, pairs: 0 });
   });
 });
 

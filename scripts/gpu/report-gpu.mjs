@@ -36,7 +36,13 @@ async function prepare() {
     const list = ['untextured', ...slugs];
     const textures = new Set();
     for (const slug of list) {
-      if (slug !== 'untextured') await page.evaluate((s) => window.lab.set({ technique: s }), slug);
+      // the tiling methods as in the report's section 1: objects=dominant, each method's own cost
+      if (slug !== 'untextured') {
+        await page.evaluate(async (s) => {
+          const has = window.lab.techniques().find((t) => t.slug === s)?.params.some((p) => p.name === 'objects');
+          await window.lab.set({ technique: s, params: has ? { objects: 'dominant' } : {} });
+        }, slug);
+      }
       const st = await page.evaluate((s) => window.lab.drawState(s === 'untextured' ? s : undefined), slug);
       if (!st.source) throw new Error(`no source for ${slug}`);
       writeFileSync(join(PAYLOAD, `${slug}.frag`), st.source);

@@ -1,8 +1,10 @@
 // Plain REPEAT: one textureGrad fetch of a planar uv, the tiling the other tiling-* methods hide.
 // Source: Inigo Quilez, https://iquilezles.org/articles/texturerepetition (the problem they solve)
-// Ground: uv = pos.xz * scale; objects: the plane of the normal's dominant axis (lib/tiling/planar).
-// Parameters: scale (texture repeats per world unit), derivatives, view (shaded | mip | fetches).
-// Cost: 1 fetch per pixel.
+// Ground: uv = pos.xz * scale; objects (parameter objects): the biplanar blend of two axis planes,
+// or the dominant axis plane only (lib/tiling/planar.glsl).
+// Parameters: objects (biplanar | dominant: how objects are mapped),
+// scale (texture repeats per world unit), derivatives, view (shaded | mip | fetches).
+// Cost: 1 fetch per pixel (twice that in the blend bands of objects=biplanar).
 #include "../lib/scene/footprint.glsl"
 #include "../lib/tiling/planar.glsl"
 #include "../lib/tiling/repeat.glsl"
@@ -11,8 +13,10 @@
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord);
-    vec2 dx, dy;
-    vec2 uv = tilingPlanar(h.pos * u_scale, h.nor, f.dpdx * u_scale, f.dpdy * u_scale, dx, dy);
-    vec3 albedo = tilingRepeat(iChannel0, uv, dx, dy).rgb;
+    TilingPlanes t = tilingPlanes(h.pos * u_scale, h.nor, f.dpdx * u_scale, f.dpdy * u_scale,
+                                  u_objects == OBJECTS_BIPLANAR);
+    vec3 albedo = t.w.x * tilingRepeat(iChannel0, t.a.uv, t.a.dx, t.a.dy).rgb;
+    if (t.w.y > 0.0) // only in an object's blend bands: 1 more fetch
+        albedo += t.w.y * tilingRepeat(iChannel0, t.b.uv, t.b.dx, t.b.dy).rgb;
     fragColor = sceneColor(h, albedo);
 }

@@ -1,10 +1,12 @@
 // Smooth Voronoi bombing: 3x3 cells, random point and offset each, Gaussian weights renormalised
 // (iq's technique 2).
 // Source: Inigo Quilez, https://iquilezles.org/articles/texturerepetition (Shadertoy 4tsGzf)
-// Ground: uv = pos.xz * scale; objects: the plane of the normal's dominant axis (lib/tiling/planar).
-// Parameters: variation, falloff (k of exp(-k d^2)), grads (continuous | implicit: the seed's
+// Ground: uv = pos.xz * scale; objects (parameter objects): the biplanar blend of two axis planes,
+// or the dominant axis plane only (lib/tiling/planar.glsl).
+// Parameters: objects (biplanar | dominant: how objects are mapped),
+// variation, falloff (k of exp(-k d^2)), grads (continuous | implicit: the seed's
 // implicit-derivative fetch), scale, derivatives, view (shaded | mip | fetches | cells).
-// Cost: 9 fetches per pixel.
+// Cost: 9 fetches per pixel (twice that in the blend bands of objects=biplanar).
 #include "../lib/scene/footprint.glsl"
 #include "../lib/tiling/planar.glsl"
 #include "../lib/tiling/voronoi.glsl"
@@ -13,8 +15,12 @@
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord);
-    vec2 dx, dy;
-    vec2 uv = tilingPlanar(h.pos * u_scale, h.nor, f.dpdx * u_scale, f.dpdy * u_scale, dx, dy);
-    vec3 albedo = tilingVoronoi(iChannel0, uv, dx, dy, u_variation, u_falloff).rgb;
+    TilingPlanes t = tilingPlanes(h.pos * u_scale, h.nor, f.dpdx * u_scale, f.dpdy * u_scale,
+                                  u_objects == OBJECTS_BIPLANAR);
+    vec3 albedo = t.w.x * tilingVoronoi(iChannel0, t.a.uv, t.a.dx, t.a.dy, u_variation,
+                                        u_falloff).rgb;
+    if (t.w.y > 0.0) // only in an object's blend bands: 9 more fetches
+        albedo += t.w.y * tilingVoronoi(iChannel0, t.b.uv, t.b.dx, t.b.dy, u_variation,
+                                        u_falloff).rgb;
     fragColor = sceneColor(h, albedo);
 }

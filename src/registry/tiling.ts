@@ -83,6 +83,15 @@ export const contrast: FloatParam = {
   help: 'the blend term c·Σ(a − b) that lets the brighter variation win (iq: 0.1; 0 = plain average)',
 };
 
+export const objects: ChoiceParam = {
+  kind: 'choice',
+  name: 'objects',
+  label: 'objects mapped by',
+  options: ['biplanar', 'dominant'],
+  default: 'biplanar',
+  help: "biplanar: the method on the two planes biplanar mapping picks, blended (no seam; twice the fetches in the blend bands); dominant: the dominant axis plane only (the method's own fetch count everywhere, a content seam where the axis switches)",
+};
+
 const stones = [channelParam(0, 'stones')];
 
 export const TILING: readonly Technique[] = [
@@ -93,7 +102,7 @@ export const TILING: readonly Technique[] = [
     source: SOURCE,
     summary: 'The baseline: one textureGrad fetch with REPEAT, the tile grid in plain view.',
     fetches: 1,
-    params: withScene([], ['shaded', 'mip', 'fetches'], stones),
+    params: withScene([objects], ['shaded', 'mip', 'fetches'], stones),
     // its fetches view is one dark heat colour (1 fetch) next to the dimmed sky: too flat for the
     // generic "not flat" check; the count itself is checked through lab.fetches() in tiling.spec
     baselineViews: ['shaded', 'mip'],
@@ -105,7 +114,7 @@ export const TILING: readonly Technique[] = [
     source: SOURCE,
     summary: "iq's technique 1: a random offset and mirror per tile, 4 tiles blended by a smoothstep.",
     fetches: 4,
-    params: withScene([variation, blend, grads], ['shaded', 'mip', 'fetches', 'cells'], stones),
+    params: withScene([variation, blend, grads, objects], ['shaded', 'mip', 'fetches', 'cells'], stones),
   },
   {
     slug: 'tiling-voronoi',
@@ -114,7 +123,7 @@ export const TILING: readonly Technique[] = [
     source: SOURCE,
     summary: "iq's technique 2: 3×3 cells with a random point and offset each, weights exp(-k d²) renormalised.",
     fetches: 9,
-    params: withScene([variation, falloff, grads], ['shaded', 'mip', 'fetches', 'cells'], stones),
+    params: withScene([variation, falloff, grads, objects], ['shaded', 'mip', 'fetches', 'cells'], stones),
   },
   {
     slug: 'tiling-virtual',
@@ -124,7 +133,7 @@ export const TILING: readonly Technique[] = [
     summary: "iq's technique 3: a low-frequency index picks 2 of n offset variations, blended with a contrast term.",
     fetches: 3,
     params: withScene(
-      [variation, variations, frequency, contrast, grads],
+      [variation, variations, frequency, contrast, grads, objects],
       ['shaded', 'mip', 'fetches', 'index'],
       [channelParam(0, 'stones'), channelParam(1, 'noise')],
     ),

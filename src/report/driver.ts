@@ -51,7 +51,12 @@ async function set(page: Page, technique: string, params: Record<string, unknown
 }
 
 /** Parameters the table sets beyond the current view: ray-differentials over the whole frame. */
-const TABLE_PARAMS = { 'ray-differentials': { left: 'same' } };
+// the tiling methods on the objects as dominant planes: one evaluation per pixel, so the table shows
+// each method's own cost (the default biplanar blend doubles it in the objects' blend bands)
+const TABLE_PARAMS = {
+  'ray-differentials': { left: 'same' },
+  ...Object.fromEntries([REPEAT, ...TILING_METHODS].map((t) => [t, { objects: 'dominant' }])),
+};
 
 /** The images of the report: fixed views, canvas screenshots (the reference: its pixels as a PNG). */
 const IMAGES: { file: string; caption: string; technique: string; params: Record<string, unknown>; compare?: string }[] = [

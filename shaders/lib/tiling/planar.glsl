@@ -1,23 +1,63 @@
-// tilingPlanar: the planar uv the texture-repetition techniques tile, with its derivatives.
-// The ground (normal +y) gets p.xz; an object gets the plane of its normal's dominant axis
-// (x: p.zy, y: p.xz, z: p.xy, so walls show the texture upright). One plane per pixel keeps every
-// technique at its own fetch count (1, 4, 9, 3) on the objects too; the price is a visible content
-// seam where the dominant axis switches on curved objects (the derivatives are swizzled like the
-// coordinates, so it is not a mip seam). Blending the three planes would triple the cost.
+// tilingPlanar / tilingPlanes: the planar uv the texture-repetition techniques tile, with its
+// derivatives. The ground (normal +y) always gets exactly p.xz. An object gets, per axis, the plane
+// x: p.zy, y: p.xz, z: p.xy (walls show the texture upright), chosen one of two ways:
+// - tilingPlanar, "dominant": the plane of the normal's dominant axis only. One evaluation per
+//   pixel, so every technique costs its own fetch count (1, 4, 9, 3) everywhere; the price is a
+//   visible content seam where the dominant axis switches on curved objects (the derivatives are
+//   swizzled like the coordinates, so it is not a mip seam).
+// - tilingPlanes, "biplanar": the major and median axis planes with biplanar mapping's weights
+//   (sampleBiplanarPlanes, k = 8), so the switch is a smooth blend and the seam is gone. Where the
+//   median weight is 0 (the ground, flat faces, most of each object) the technique still runs once;
+//   only in the blend bands does it run twice (2x its fetches there).
 // Mapping after Inigo Quilez, https://iquilezles.org/articles/biplanar ; tiling per
 // https://iquilezles.org/articles/texturerepetition
 //   vec2 tilingPlanar(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, out vec2 dx, out vec2 dy)
+//   TilingPlanes tilingPlanes(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, bool blend)
 //   "p" point being textured (already scaled to tiles), "n" unit normal, "dpdx"/"dpdy" world-space
-//   pixel footprint of p (scaled alike); returns uv, writes its derivatives dx, dy
+//   pixel footprint of p (scaled alike), "blend" false = dominant plane only (w = (1, 0))
+// tilingPlanes returns planes a and b (uv and its derivatives) and their weights w, w.x + w.y == 1;
+// evaluate the technique on b only where w.y > 0.
 // Cost: ALU only (no fetch).
 #ifndef TILING_PLANAR
 #define TILING_PLANAR
+#include "../sample/biplanar-planes.glsl"
+
+struct TilingPlane { vec2 uv, dx, dy; };
+struct TilingPlanes { TilingPlane a, b; vec2 w; };
+
+/** The plane of axis 0 (x), 1 (y) or 2 (z). */
+TilingPlane tilingAxisPlane(vec3 p, vec3 dpdx, vec3 dpdy, int axis) {
+    if (axis == 1) return TilingPlane(p.xz, dpdx.xz, dpdy.xz);
+    if (axis == 0) return TilingPlane(p.zy, dpdx.zy, dpdy.zy);
+    return TilingPlane(p.xy, dpdx.xy, dpdy.xy);
+}
+
+/** The dominant axis, the ground's y first on ties (so the ground is exactly p.xz). */
+int tilingDominantAxis(vec3 n) {
+    vec3 a = abs(n);
+    if (a.y >= a.x && a.y >= a.z) return 1;
+    return a.x >= a.z ? 0 : 2;
+}
 
 vec2 tilingPlanar(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, out vec2 dx, out vec2 dy) {
-    vec3 a = abs(n);
-    if (a.y >= a.x && a.y >= a.z) { dx = dpdx.xz; dy = dpdy.xz; return p.xz; } // ground first: exact p.xz
-    if (a.x >= a.z)               { dx = dpdx.zy; dy = dpdy.zy; return p.zy; }
-    dx = dpdx.xy; dy = dpdy.xy; return p.xy;
+    TilingPlane t = tilingAxisPlane(p, dpdx, dpdy, tilingDominantAxis(n));
+    dx = t.dx; dy = t.dy;
+    return t.uv;
+}
+
+TilingPlanes tilingPlanes(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, bool blend) {
+    TilingPlanes t;
+    if (!blend) {
+        t.a = tilingAxisPlane(p, dpdx, dpdy, tilingDominantAxis(n));
+        t.b = t.a;
+        t.w = vec2(1.0, 0.0);
+        return t;
+    }
+    BiplanarPlanes b = sampleBiplanarPlanes(n, 8.0);
+    t.a = tilingAxisPlane(p, dpdx, dpdy, b.ma.x);
+    t.b = tilingAxisPlane(p, dpdx, dpdy, b.me.x);
+    t.w = b.w;
+    return t;
 }
 
 #endif
