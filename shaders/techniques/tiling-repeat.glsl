@@ -13,10 +13,13 @@
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord);
-    TilingPlanes t = tilingPlanes(h.pos * u_scale, h.nor, f.dpdx * u_scale, f.dpdy * u_scale,
-                                  u_objects == OBJECTS_BIPLANAR);
-    vec3 albedo = t.w.x * tilingRepeat(iChannel0, t.a.uv, t.a.dx, t.a.dy).rgb;
-    if (t.w.y > 0.0) // only in an object's blend bands: 1 more fetch
-        albedo += t.w.y * tilingRepeat(iChannel0, t.b.uv, t.b.dx, t.b.dy).rgb;
+    vec3 p = h.pos * u_scale, px = f.dpdx * u_scale, py = f.dpdy * u_scale;
+    TilingBlend b = tilingBlend(h.nor, u_objects == OBJECTS_BIPLANAR);
+    TilingPlane t = tilingAxisPlane(p, px, py, b.axis.x);
+    vec3 albedo = b.w.x * tilingRepeat(iChannel0, t.uv, t.dx, t.dy).rgb;
+    if (b.w.y > 0.0) { // only in an object's blend bands: 1 more fetch
+        t = tilingAxisPlane(p, px, py, b.axis.y);
+        albedo += b.w.y * tilingRepeat(iChannel0, t.uv, t.dx, t.dy).rgb;
+    }
     fragColor = sceneColor(h, albedo);
 }

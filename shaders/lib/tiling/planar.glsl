@@ -5,25 +5,30 @@
 //   pixel, so every technique costs its own fetch count (1, 4, 9, 3) everywhere; the price is a
 //   visible content seam where the dominant axis switches on curved objects (the derivatives are
 //   swizzled like the coordinates, so it is not a mip seam).
-// - tilingPlanes, "biplanar": the major and median axis planes with biplanar mapping's weights
+// - tilingBlend, "biplanar": the major and median axis planes with biplanar mapping's weights
 //   (sampleBiplanarPlanes, k = 8), so the switch is a smooth blend and the seam is gone. Where the
 //   median weight is 0 (the ground, flat faces, most of each object) the technique still runs once;
 //   only in the blend bands does it run twice (2x its fetches there).
 // Mapping after Inigo Quilez, https://iquilezles.org/articles/biplanar ; tiling per
 // https://iquilezles.org/articles/texturerepetition
 //   vec2 tilingPlanar(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, out vec2 dx, out vec2 dy)
-//   TilingPlanes tilingPlanes(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, bool blend)
+//   TilingBlend tilingBlend(vec3 n, bool biplanar)
+//   TilingPlane tilingAxisPlane(vec3 p, vec3 dpdx, vec3 dpdy, int axis)
 //   "p" point being textured (already scaled to tiles), "n" unit normal, "dpdx"/"dpdy" world-space
-//   pixel footprint of p (scaled alike), "blend" false = dominant plane only (w = (1, 0))
-// tilingPlanes returns planes a and b (uv and its derivatives) and their weights w, w.x + w.y == 1;
-// evaluate the technique on b only where w.y > 0.
+//   pixel footprint of p (scaled alike), "biplanar" false = the dominant plane only
+// tilingBlend returns the two planes' axes and weights w (w.x + w.y == 1; w.y == 0 off the blend
+// bands and always with biplanar false); a technique evaluates tilingAxisPlane(.., axis.x), and
+// only where w.y > 0 builds and evaluates the second plane. Built late: keeping both planes alive
+// across the first evaluation cost SwiftShader ~30% on the one-fetch repeat's top view; built late,
+// the branch (never taken on the ground) still costs it ~8% (lab.measure against the untextured
+// scene, 8 rounds: 2.03x vs 1.88x without the objects code). GPUs skip a coherent branch.
 // Cost: ALU only (no fetch).
 #ifndef TILING_PLANAR
 #define TILING_PLANAR
 #include "../sample/biplanar-planes.glsl"
 
 struct TilingPlane { vec2 uv, dx, dy; };
-struct TilingPlanes { TilingPlane a, b; vec2 w; };
+struct TilingBlend { ivec2 axis; vec2 w; };
 
 /** The plane of axis 0 (x), 1 (y) or 2 (z). */
 TilingPlane tilingAxisPlane(vec3 p, vec3 dpdx, vec3 dpdy, int axis) {
@@ -45,19 +50,10 @@ vec2 tilingPlanar(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, out vec2 dx, out vec2 dy
     return t.uv;
 }
 
-TilingPlanes tilingPlanes(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, bool blend) {
-    TilingPlanes t;
-    if (!blend) {
-        t.a = tilingAxisPlane(p, dpdx, dpdy, tilingDominantAxis(n));
-        t.b = t.a;
-        t.w = vec2(1.0, 0.0);
-        return t;
-    }
+TilingBlend tilingBlend(vec3 n, bool biplanar) {
+    if (!biplanar) return TilingBlend(ivec2(tilingDominantAxis(n)), vec2(1.0, 0.0));
     BiplanarPlanes b = sampleBiplanarPlanes(n, 8.0);
-    t.a = tilingAxisPlane(p, dpdx, dpdy, b.ma.x);
-    t.b = tilingAxisPlane(p, dpdx, dpdy, b.me.x);
-    t.w = b.w;
-    return t;
+    return TilingBlend(ivec2(b.ma.x, b.me.x), b.w);
 }
 
 #endif
