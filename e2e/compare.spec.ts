@@ -99,8 +99,9 @@ test('the reference of tiling-repeat in the top view is smooth and matches the m
 
 test('lab.measure: fetches, GPU time by timer query growing with a heavier shader, error vs reference, A vs B', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
-  await openLab(page, `technique=tiling-repeat&compare=tiling-voronoi&t=2&samples=2&size=240x135&gui=0`);
-  const m = await page.evaluate(() => window.lab?.measure({ draws: 9 }));
+  // objects=dominant: one evaluation per pixel, each method's own fetch count on the objects too
+  await openLab(page, `technique=tiling-repeat&compare=tiling-voronoi&objects=dominant&t=2&samples=2&size=240x135&gui=0`);
+  const m = await page.evaluate(() => window.lab?.measure({ draws: 9, params: { 'tiling-voronoi': { objects: 'dominant' } } }));
   if (!m) throw new Error('no measurement');
   expect(m.method).toBe('timer-query');
   expect(m.rows.map((r) => r.technique)).toEqual(['tiling-repeat', 'tiling-voronoi']);
