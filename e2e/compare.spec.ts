@@ -2,6 +2,7 @@
 // alone, the divider moves without recompiling, the difference view, the reference, the GPU timer,
 // and bad input (unknown compare slug, N out of range, measuring over a compile error).
 import type { Page } from '@playwright/test';
+import { psnr as psnrOf } from '../src/metrics/image-metrics';
 import { SMALL, captureCanvas, expect, expectRendered, openLab, test } from './fixtures';
 
 const W = 480;
@@ -66,7 +67,7 @@ test('view=diff shows |A − B| as a heatmap: dark where equal, bright where not
 test('the reference of tiling-repeat in the top view is smooth and matches the mip-mapped render', async ({ page, consoleErrors }) => {
   test.setTimeout(180_000);
   await openLab(page, `technique=tiling-repeat&camera=top&dist=12&t=2&samples=8&aniso=1&${SMALL}`);
-  const plain = await page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
+  const plain = await captureCanvas(page);
   const ref = await page.evaluate(async () => Array.from((await window.lab?.reference())?.data ?? []));
   // one sample per pixel at the finest level: what the reference averages
   await page.evaluate(() => window.lab?.set({ params: { samples: 1, quality: 'reference' } }));
@@ -81,15 +82,7 @@ test('the reference of tiling-repeat in the top view is smooth and matches the m
       }
     return e / (W * H);
   };
-  const psnr = await page.evaluate(
-    ([a, b]) => {
-      let se = 0;
-      let n = 0;
-      for (let i = 0; i < a.length; i++) if (i % 4 !== 3) { se += ((a[i] ?? 0) - (b[i] ?? 0)) ** 2; n++; }
-      return 10 * Math.log10((255 * 255) / (se / n));
-    },
-    [ref, plain] as [number[], number[]],
-  );
+  const psnr = psnrOf(Uint8Array.from(ref), Uint8Array.from(plain));
   const eRef = hf(ref);
   const eOne = hf(single);
   expect(eRef, `high-frequency energy: reference ${eRef.toFixed(2)} vs one sample ${eOne.toFixed(2)}`).toBeLessThan(eOne * 0.92); // measured here: 31.9 vs 37.6
@@ -101,7 +94,7 @@ test('lab.measure: fetches, GPU time by timer query growing with a heavier shade
   test.setTimeout(240_000);
   // objects=dominant: one evaluation per pixel, each method's own fetch count on the objects too
   await openLab(page, `technique=tiling-repeat&compare=tiling-voronoi&objects=dominant&t=2&samples=2&size=240x135&gui=0`);
-  const m = await page.evaluate(() => window.lab?.measure({ draws: 9, params: { 'tiling-voronoi': { objects: 'dominant' } } }));
+  const m = await page.evaluate(() => window.lab?.measure({ draws: 9 })); // B carries objects over from A
   if (!m) throw new Error('no measurement');
   expect(m.method).toBe('timer-query');
   expect(m.rows.map((r) => r.technique)).toEqual(['tiling-repeat', 'tiling-voronoi']);
@@ -121,8 +114,7 @@ test('lab.measure: fetches, GPU time by timer query growing with a heavier shade
   expect(m.ab?.ssim).toBeLessThan(1);
 
   // the page's Measure button shows the same kind of table, with copy as Markdown
-  await page.goto(`/?technique=tiling-repeat&t=2&samples=2&size=240x135`);
-  await page.evaluate(() => window.lab?.ready);
+  await openLab(page, 'technique=tiling-repeat&t=2&samples=2&size=240x135');
   await page.getByText('Measure', { exact: true }).click();
   await expect(page.locator('#measure table')).toContainText('tiling-repeat', { timeout: 120_000 });
   await expect(page.locator('#measure')).toContainText('copy as Markdown');

@@ -2,7 +2,7 @@
 // state by itself (20 times in a row, nothing growing), and code that was running when the context
 // went is held back in safe mode, also across a reload.
 import type { Page } from '@playwright/test';
-import { captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test } from './fixtures';
+import { captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test, waitForLab } from './fixtures';
 
 /** Count GL objects created, per kind, from page start (instrumented before the app runs). */
 const COUNT_GL = () => {
@@ -101,7 +101,7 @@ test('code running when the context is lost is held back: safe mode, also after 
 
   // reload: still held back, the editor opens on the code with the note
   await page.reload();
-  await page.evaluate(() => window.lab?.ready);
+  await waitForLab(page);
   expect(meanAbsDiff(shipped, await captureCanvas(page))).toBe(0);
   await expect(page.locator('#editor')).toBeVisible();
   await expect(page.locator('#editor .notice')).toContainText('Safe mode');
@@ -114,7 +114,7 @@ test('code running when the context is lost is held back: safe mode, also after 
   expect(magenta).toEqual([255, 0, 255, 255]);
   await page.waitForTimeout(500);
   await page.reload();
-  await page.evaluate(() => window.lab?.ready);
+  await waitForLab(page);
   expect(await page.evaluate(() => Array.from(window.lab?.pixels().data.slice(0, 4) ?? []))).toEqual([255, 0, 255, 255]);
   await expect(page.locator('#editor .notice')).toBeHidden();
   expect(consoleErrors).toEqual([]);
@@ -128,7 +128,7 @@ test('a trial left open by a page that died is held back on the next load', asyn
     localStorage.setItem('texture-lab:trial', JSON.stringify(['techniques/triplanar.glsl']));
   });
   await page.reload();
-  await page.evaluate(() => window.lab?.ready);
+  await waitForLab(page);
   expect(meanAbsDiff(shipped, await captureCanvas(page))).toBe(0);
   await expect(page.locator('#warnings')).toContainText('safe mode');
   expect(consoleErrors).toEqual([]);

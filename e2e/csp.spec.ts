@@ -9,7 +9,7 @@ import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { TINY_IMAGE } from '../tests/fuzz/cases';
-import { expect, expectRendered, test } from './fixtures';
+import { expect, expectRendered, test, waitForLab } from './fixtures';
 
 const VITE = join('node_modules', 'vite', 'bin', 'vite.js');
 
@@ -80,8 +80,7 @@ test.describe('the built app', () => {
     const meta = (await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content')) ?? '';
     expectStrictScripts(meta);
 
-    await page.waitForFunction(() => window.lab !== undefined);
-    await page.evaluate(() => window.lab?.ready);
+    await waitForLab(page);
     await expectRendered(page);
     // the injected styles apply: lil-gui's variables, CodeMirror's base theme (display: flex)
     const styled = await page.evaluate(() => ({

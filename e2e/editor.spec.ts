@@ -1,19 +1,9 @@
 // The in-page editor: edits compile as you type, errors are marked at the right line of the right
 // file, edits survive a reload, revert restores the shipped file, and share links carry the code.
-import type { Page } from '@playwright/test';
-import { captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test } from './fixtures';
+import { captureCanvas, expect, expectRendered, meanAbsDiff, openLab, test, typeAtEndOfLine, version, waitForLab } from './fixtures';
 
 test.use({ viewport: { width: 1400, height: 800 } });
 const QUERY = 'technique=triplanar&t=2&size=320x180';
-const version = (page: Page) => page.evaluate(() => window.lab?.programVersion() ?? -1);
-
-/** Put the cursor at the end of a 1-based line of the shown file and type text there. */
-async function typeAtEndOfLine(page: Page, line: number, text: string): Promise<void> {
-  const row = page.locator('#editor .cm-line').nth(line - 1);
-  await row.click();
-  await page.keyboard.press('End');
-  await page.keyboard.insertText(text);
-}
 
 test('typing compiles (debounced), marks errors at their line, and Ctrl+Enter compiles at once', async ({ page, consoleErrors }) => {
   await openLab(page, QUERY);
@@ -57,7 +47,7 @@ test('edits survive a reload, are marked, and "revert to file" restores the ship
   expect(meanAbsDiff(shipped, edited)).toBeGreaterThan(5);
 
   await page.reload();
-  await page.evaluate(() => window.lab?.ready);
+  await waitForLab(page);
   await expect(page.locator('#editor .tab.active')).toContainText('●');
   await expect(page.locator('#editor .cm-content')).toContainText('fragColor.rgb *= 0.5;');
   expect(meanAbsDiff(edited, await captureCanvas(page))).toBe(0);
@@ -67,7 +57,7 @@ test('edits survive a reload, are marked, and "revert to file" restores the ship
   await page.evaluate(() => window.lab?.set({}));
   expect(meanAbsDiff(shipped, await captureCanvas(page))).toBe(0);
   await page.reload();
-  await page.evaluate(() => window.lab?.ready);
+  await waitForLab(page);
   expect(meanAbsDiff(shipped, await captureCanvas(page))).toBe(0);
   expect(consoleErrors).toEqual([]);
 });
@@ -113,8 +103,7 @@ test('a share link carries technique, parameters, time and the edited code', asy
   const fresh = await browser.newContext({ viewport: { width: 1400, height: 800 } }); // empty storage
   const other = await fresh.newPage();
   await other.goto(url);
-  await other.waitForFunction(() => window.lab !== undefined);
-  await other.evaluate(() => window.lab?.ready);
+  await waitForLab(other);
   expect(await other.evaluate(() => window.lab?.state())).toEqual(state);
   expect(meanAbsDiff(image, await captureCanvas(other))).toBe(0);
   await expectRendered(other);
@@ -124,8 +113,7 @@ test('a share link carries technique, parameters, time and the edited code', asy
   const broken = await browser.newContext();
   const b = await broken.newPage();
   await b.goto(`${url.split('#')[0]}#src=AAAAbroken`);
-  await b.waitForFunction(() => window.lab !== undefined);
-  await b.evaluate(() => window.lab?.ready);
+  await waitForLab(b);
   await expect(b.locator('#warnings')).toContainText('damaged');
   await expectRendered(b);
   await broken.close();

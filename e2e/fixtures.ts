@@ -1,7 +1,7 @@
 // Shared e2e fixtures: open the lab at a URL and wait for its first complete frame, collect console
 // errors (every test fails on one), and measure the canvas.
 import { type Page, test as base, expect } from '@playwright/test';
-import type { Rgba } from './images';
+import { type Rgba, channel } from './images';
 
 /** Console noise that is not an error of ours. */
 const HARMLESS = [/GPU stall due to ReadPixels/i, /Automatic fallback to software WebGL/i];
@@ -27,8 +27,31 @@ export { expect };
 /** Navigate and wait until the first frame with every texture loaded has been drawn. */
 export async function openLab(page: Page, query: string): Promise<void> {
   await page.goto(`/?${query}`);
+  await waitForLab(page);
+}
+
+/** After a navigation or reload: wait for window.lab and its first complete frame. */
+export async function waitForLab(page: Page): Promise<void> {
   await page.waitForFunction(() => window.lab !== undefined);
   await page.evaluate(() => window.lab?.ready);
+}
+
+/** lab.set a technique and parameters, and wait for the frame that shows them. */
+export async function set(page: Page, technique: string, params: Record<string, unknown>): Promise<void> {
+  await page.evaluate(([t, p]) => window.lab?.set({ technique: t as string, params: p as Record<string, unknown> }), [technique, params] as const);
+}
+
+/** lab.fetches() of the current view. */
+export const fetches = (page: Page) => page.evaluate(() => window.lab?.fetches());
+
+/** Successful program swaps so far (lab.programVersion()). */
+export const version = (page: Page) => page.evaluate(() => window.lab?.programVersion() ?? -1);
+
+/** Put the editor's cursor at the end of a 1-based line of the shown file and type text there. */
+export async function typeAtEndOfLine(page: Page, line: number, text: string): Promise<void> {
+  await page.locator('#editor .cm-line').nth(line - 1).click();
+  await page.keyboard.press('End');
+  await page.keyboard.insertText(text);
 }
 
 export interface CanvasStats {
@@ -70,7 +93,7 @@ export async function canvasStats(page: Page): Promise<CanvasStats> {
   });
 }
 
-/** Mean absolute per-channel difference between the canvas now and an earlier capture. */
+/** The canvas's pixels as a plain array (rows bottom-up), for meanAbsDiff and friends. */
 export async function captureCanvas(page: Page): Promise<number[]> {
   return page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
 }
@@ -94,6 +117,16 @@ export async function probe(page: Page, slug: string, params: Record<string, unk
   expect(r.errors, `probe ${slug} errors`).toEqual([]);
   expect(r.warnings, `probe ${slug} warnings`).toEqual([]);
   return r;
+}
+
+/**
+ * Per-pixel keys from the scene-axes probe: biplanar (major, median) plane code, the major axis
+ * alone, and the object id (shaders/probes/scene-axes.glsl).
+ */
+export async function axes(page: Page): Promise<{ planes: Uint8Array; major: Uint8Array; id: Uint8Array; width: number; height: number }> {
+  const img = await probe(page, 'scene-axes');
+  const planes = channel(img, 0);
+  return { planes, major: Uint8Array.from(planes, (v) => Math.floor(v / 3)), id: channel(img, 1), width: img.width, height: img.height };
 }
 
 export function meanAbsDiff(a: readonly number[], b: readonly number[]): number {

@@ -4,7 +4,7 @@
 // back; the config runs it alone, after every other spec.
 import { readFileSync, writeFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { captureCanvas, expect, meanAbsDiff, openLab, test } from './fixtures';
+import { captureCanvas, expect, meanAbsDiff, openLab, test, typeAtEndOfLine, version } from './fixtures';
 
 const TECH = 'shaders/techniques/triplanar.glsl';
 const LIB = 'shaders/lib/sample/triplanar.glsl';
@@ -20,7 +20,6 @@ function restoreAll(): void {
 }
 test.afterEach(restoreAll);
 
-const version = (page: Page) => page.evaluate(() => window.lab?.programVersion() ?? -1);
 const errors = (page: Page) => page.evaluate(() => window.lab?.errors() ?? []);
 
 /** Insert `line` so that it becomes line number `at` (1-based) of the file. */
@@ -114,11 +113,8 @@ test.describe('with browser edits', () => {
     originals.set(TECH, techSrc); // the save-to-disk step writes it through the dev server
     await openLab(page, 'technique=triplanar&t=2&size=320x180');
     const line = techSrc.split('\n').findIndex((l) => l.includes('fragColor = sceneColor(h, albedo);')) + 1;
-    const row = page.locator('#editor .cm-line').nth(line - 1);
-    await row.click();
-    await page.keyboard.press('End');
     const v0 = await version(page);
-    await page.keyboard.insertText(' fragColor.rgb *= 0.25;');
+    await typeAtEndOfLine(page, line, ' fragColor.rgb *= 0.25;');
     await expect.poll(() => version(page)).toBeGreaterThan(v0);
     await page.evaluate(() => window.lab?.set({}));
     const mine = await captureCanvas(page);
@@ -136,9 +132,7 @@ test.describe('with browser edits', () => {
     await expect(page.locator('#editor .notice')).toBeHidden();
 
     // edit again, then save to disk: the file on disk is the editor's text, the mark goes away
-    await page.locator('#editor .cm-line').nth(line - 1).click();
-    await page.keyboard.press('End');
-    await page.keyboard.insertText(' // saved from the browser');
+    await typeAtEndOfLine(page, line, ' // saved from the browser');
     await expect(page.locator('#editor .tab.active')).toContainText('●');
     await page.getByRole('button', { name: 'save to disk' }).click();
     await expect.poll(() => readFileSync(TECH, 'utf8'), { timeout: 20_000 }).toContain('// saved from the browser');

@@ -1,9 +1,8 @@
 // The mapping techniques measured, not eyeballed: fetch counts, biplanar against a one-fetch
 // reference, NaN/Inf at every k, where texture() and textureGrad() differ, and how many silhouette
 // pixels each derivative method gets wrong. Numbers go into the assertion messages and the log.
-import type { Page } from '@playwright/test';
 import { MAPPING } from '../src/registry/mapping';
-import { CANVAS_ONLY, SMALL, canvas, expect, expectRendered, openLab, probe, test } from './fixtures';
+import { CANVAS_ONLY, SMALL, axes, canvas, expect, expectRendered, fetches, openLab, probe, set, test } from './fixtures';
 import {
   and,
   channel,
@@ -19,21 +18,15 @@ import {
   quadMask,
 } from './images';
 
-/** lab.set and wait for the frame. */
-async function set(page: Page, technique: string, params: Record<string, unknown>): Promise<void> {
-  await page.evaluate(([t, p]) => window.lab?.set({ technique: t as string, params: p as Record<string, unknown> }), [technique, params] as const);
-}
-
 const pct = (a: number, b: number): string => `${((100 * a) / Math.max(b, 1)).toFixed(1)}%`;
 const log = (line: string): void => console.log(`[mapping] ${line}`);
 
 test('fetch counts: triplanar 3, biplanar 2, gradients 2 either way, ray-differentials 1 ground / 2 or 3 objects', async ({ page, consoleErrors }) => {
   await openLab(page, `technique=triplanar&t=2&${SMALL}`);
   await expectRendered(page);
-  const fetches = () => page.evaluate(() => window.lab?.fetches());
   for (const t of MAPPING) {
     await set(page, t.slug, {});
-    const f = await fetches();
+    const f = await fetches(page);
     const msg = `${t.slug} (registry says ${t.fetches}): ${JSON.stringify(f)}`;
     log(msg);
     expect(f?.pixels, msg).toBeGreaterThan(50_000);
@@ -46,15 +39,15 @@ test('fetch counts: triplanar 3, biplanar 2, gradients 2 either way, ray-differe
 
   for (const lookup of ['texture', 'grad']) {
     await set(page, 'gradients', { lookup, camera: 'seam' });
-    const f = await fetches();
+    const f = await fetches(page);
     expect(f, `gradients lookup=${lookup}: ${JSON.stringify(f)}`).toMatchObject({ mean: 2, max: 2 });
   }
   // ray-differentials: the top view sees only ground (planar: 1), the orbit view mixes in objects
   await set(page, 'ray-differentials', { camera: 'top' });
-  const top = await fetches();
+  const top = await fetches(page);
   expect(top, `ray-differentials, ground only: ${JSON.stringify(top)}`).toMatchObject({ mean: 1, max: 1 });
   await set(page, 'ray-differentials', { camera: 'orbit', mapping: 'triplanar' });
-  const tri = await fetches();
+  const tri = await fetches(page);
   log(`ray-differentials orbit, triplanar objects: ${JSON.stringify(tri)}`);
   expect(tri?.max, JSON.stringify(tri)).toBe(3);
   expect(tri?.mean, JSON.stringify(tri)).toBeGreaterThan(1);
@@ -117,18 +110,12 @@ test('no NaN or Inf at k = 1, 8, 64, 128: every direction, the exact cube diagon
 
     for (const camera of ['orbit', 'seam']) {
       await set(page, 'biplanar', { k, camera });
-      const f = await page.evaluate(() => window.lab?.fetches());
+      const f = await fetches(page);
       expect(f?.nonFinite, `biplanar scene, k=${k}, camera=${camera}: ${JSON.stringify(f)}`).toBe(0);
     }
   }
   expect(consoleErrors).toEqual([]);
 });
-
-/** Per-pixel keys from the scene-axes probe: biplanar (major, median) code and the object id. */
-async function axes(page: Page): Promise<{ planes: Uint8Array; id: Uint8Array; width: number; height: number }> {
-  const img = await probe(page, 'scene-axes');
-  return { planes: channel(img, 0), id: channel(img, 1), width: img.width, height: img.height };
-}
 
 test('gradients: texture() differs from textureGrad() on the axis-switch lines and nearly nowhere else', async ({ page, consoleErrors }) => {
   // hardware derivatives for the grad lookup: then both differentiate in screen space and differ
@@ -138,8 +125,7 @@ test('gradients: texture() differs from textureGrad() on the axis-switch lines a
   const tex = await canvas(page);
   await set(page, 'gradients', { lookup: 'grad' });
   const grad = await canvas(page);
-  const { planes, id, width, height } = await axes(page);
-  const major = Uint8Array.from(planes, (v) => Math.floor(v / 3));
+  const { planes, major, id, width, height } = await axes(page);
   const switchQuads = quadMask(planes, width, height); // major or median axis differs inside the quad
   const majorQuads = and(quadMask(major, width, height), not(quadMask(id, width, height))); // on one object
   const textured = maskOf(id, (v) => v > 0);
@@ -234,7 +220,7 @@ test('ray-differentials: analytic gets markedly fewer silhouette pixels wrong th
   for (const derivatives of ['hardware', 'quad', 'analytic']) {
     await set(page, 'ray-differentials', { derivatives });
     const wrong = and(levelMismatch(await canvas(page), gref, 1), gall);
-    const f = await page.evaluate(() => window.lab?.fetches());
+    const f = await fetches(page);
     grazing.push(`${derivatives} ${count(and(wrong, gnear))} near / ${count(wrong)} of ${count(gall)} (nonFinite ${f?.nonFinite})`);
     expect(f?.nonFinite, `grazing, ${derivatives}`).toBe(0);
     if (derivatives === 'analytic') expect(count(and(wrong, not(gnear))), `grazing: ${grazing.join(', ')}`).toBeLessThan(0.005 * count(gall));
@@ -272,7 +258,7 @@ test('bad k, view, derivatives and choices from the URL or the console are clamp
   await page.evaluate(() => window.lab?.set({ params: { k: 'Infinity' } }));
   await expect(warnings).toContainText('k: "Infinity" is not a number; using 8');
   await expectRendered(page);
-  expect((await page.evaluate(() => window.lab?.fetches()))?.nonFinite).toBe(0);
+  expect((await fetches(page))?.nonFinite).toBe(0);
   expect(consoleErrors).toEqual([]);
 });
 

@@ -4,7 +4,7 @@ import type { Page } from '@playwright/test';
 import { SHADERTOY_HEADER } from '../src/shaders/prelude';
 import { TECHNIQUES } from '../src/techniques';
 import { renderBare } from './bare-render';
-import { captureCanvas, expect, expectRendered, openLab, test } from './fixtures';
+import { captureCanvas, expect, expectRendered, openLab, test, waitForLab } from './fixtures';
 
 const W = 320;
 const H = 180;
@@ -159,8 +159,7 @@ test.describe('the copy buttons', () => {
     // the link opens the same technique, parameters and time in a fresh page
     const other = await page.context().newPage();
     await other.goto(link);
-    await other.waitForFunction(() => window.lab !== undefined);
-    await other.evaluate(() => window.lab?.ready);
+    await waitForLab(other);
     const s = await other.evaluate(() => window.lab?.state());
     expect(s?.technique).toBe('biplanar');
     expect(s?.params.k).toBe(24);

@@ -2,7 +2,7 @@
 // giving back the plain repeat, no mip seam at tile borders, baselines, bad input.
 import type { Page } from '@playwright/test';
 import { TILING } from '../src/registry/tiling';
-import { CANVAS_ONLY, SMALL, canvas, captureCanvas, expect, expectRendered, meanAbsDiff, openLab, probe, test } from './fixtures';
+import { CANVAS_ONLY, SMALL, axes, canvas, captureCanvas, expect, expectRendered, fetches, meanAbsDiff, openLab, set, test } from './fixtures';
 import { count, maskOf, pairContrast } from './images';
 
 /** Object ids in the scene-axes probe (shaders/lib/scene/sdf.glsl). */
@@ -36,7 +36,7 @@ interface Diff {
   off: number;
 }
 
-function pixelDiff(a: readonly number[], b: readonly number[]): Diff {
+function diffStats(a: readonly number[], b: readonly number[]): Diff {
   let max = 0;
   let off = 0;
   for (let i = 0; i < a.length; i += 4) {
@@ -48,8 +48,6 @@ function pixelDiff(a: readonly number[], b: readonly number[]): Diff {
   return { mean: meanAbsDiff(a, b), max, off };
 }
 
-const set = (page: Page, technique: string, params: Record<string, unknown>): Promise<unknown> =>
-  page.evaluate(([t, p]) => window.lab?.set({ technique: t, params: p }), [technique, params] as const);
 const periodicity = (page: Page) =>
   page.evaluate(() => {
     const p = window.lab?.periodicity();
@@ -59,11 +57,10 @@ const periodicity = (page: Page) =>
 
 test('every tiling technique costs its fetches on every textured pixel: 1, 4, 9, 3', async ({ page, consoleErrors }) => {
   await openLab(page, `technique=tiling-repeat&${PERSPECTIVE}`);
-  const fetches = () => page.evaluate(() => window.lab?.fetches());
   for (const t of TILING) {
     // objects=dominant: one evaluation per pixel, the method's own count on ground and objects alike
     await set(page, t.slug, { objects: 'dominant' });
-    const f = await fetches();
+    const f = await fetches(page);
     const msg = `${t.slug} objects=dominant: ${JSON.stringify(f)}`;
     expect(t.fetches, msg).toBe(FETCHES[t.slug]);
     expect(f?.pixels, msg).toBeGreaterThan(1000);
@@ -73,15 +70,15 @@ test('every tiling technique costs its fetches on every textured pixel: 1, 4, 9,
     // the default, objects=biplanar: the same count everywhere but in the objects' blend bands, where
     // the method runs on the second plane too (exactly twice); those bands are a small share
     await set(page, t.slug, { objects: 'biplanar' });
-    const b = await fetches();
+    const b = await fetches(page);
     console.log(`${t.slug} objects=biplanar: mean ${b?.mean.toFixed(3)}, max ${b?.max}`);
     expect(b?.max, `${t.slug} objects=biplanar`).toBe(2 * t.fetches);
     expect(b?.mean, `${t.slug} objects=biplanar`).toBeGreaterThan(t.fetches);
     expect(b?.mean, `${t.slug} objects=biplanar`).toBeLessThan(1.1 * t.fetches);
   }
   // the top view is all ground: exactly the method's count, whichever way objects are mapped
-  await openLab(page, `technique=tiling-voronoi&${TOP}`);
-  expect(await fetches()).toMatchObject({ mean: 9, max: 9 });
+  await set(page, 'tiling-voronoi', { camera: 'top', dist: 9 });
+  expect(await fetches(page)).toMatchObject({ mean: 9, max: 9 });
   expect(consoleErrors).toEqual([]);
 });
 
@@ -91,10 +88,8 @@ test('objects=biplanar removes the content seam on curved objects that objects=d
   // blending two planes turns the jump into a soft transition. Measured: the mean jump across the
   // switch lines against the image's ordinary pixel-to-pixel contrast on the same objects.
   await openLab(page, `technique=tiling-repeat&t=2&${SMALL}&dist=5&yaw=10&pitch=12`);
-  const { width, height, data } = await probe(page, 'scene-axes');
-  const ids = Uint8Array.from({ length: width * height }, (_, i) => data[i * 4 + 1] ?? 0);
-  const major = Uint8Array.from({ length: width * height }, (_, i) => Math.floor((data[i * 4] ?? 0) / 3));
-  const curved = maskOf(ids, (v) => v === ID_SPHERE || v === ID_TORUS);
+  const { major, id } = await axes(page);
+  const curved = maskOf(id, (v) => v === ID_SPHERE || v === ID_TORUS);
   expect(count(curved), 'sphere and torus in view').toBeGreaterThan(5000);
   for (const slug of ['tiling-repeat', 'tiling-virtual']) {
     const ratio: Record<string, number> = {};
@@ -143,7 +138,7 @@ for (const [name, query] of [['top', TOP], ['perspective', PERSPECTIVE]] as cons
     const rep = await captureCanvas(page);
     for (const m of METHODS) {
       await set(page, m, { variation: 0 });
-      const d = pixelDiff(rep, await captureCanvas(page));
+      const d = diffStats(rep, await captureCanvas(page));
       const msg = `${m} variation=0 vs tiling-repeat: mean ${d.mean.toFixed(4)}, max ${d.max}, off ${d.off}`;
       console.log(msg);
       expect(d.mean, msg).toBeLessThan(0.05);
@@ -166,12 +161,12 @@ for (const [name, query] of [['top', TOP], ['perspective', PERSPECTIVE]] as cons
     if (name === 'top') {
       // orthographic: one footprint everywhere, so one level (not the finest) and a flat image
       expect(white(rep), 'the top view is minified: level 0 (white) nowhere').toBe(0);
-      expect(pixelDiff(rep, rep.map((_, i) => rep[i % 4] ?? 0)).off, 'one mip level over the whole top view').toBe(0);
+      expect(diffStats(rep, rep.map((_, i) => rep[i % 4] ?? 0)).off, 'one mip level over the whole top view').toBe(0);
     }
     for (const m of METHODS) {
       await set(page, m, { variation: 1, grads: 'continuous' });
       const px = await captureCanvas(page);
-      const d = pixelDiff(rep, px);
+      const d = diffStats(rep, px);
       const msg = `${m} mip vs repeat mip: mean ${d.mean.toFixed(4)}, max ${d.max}, off ${d.off}, white ${white(px)} (repeat ${white(rep)})`;
       console.log(msg);
       expect(white(px), msg).toBe(white(rep));
@@ -180,7 +175,7 @@ for (const [name, query] of [['top', TOP], ['perspective', PERSPECTIVE]] as cons
       // (in the top view the index of tiling-virtual reads the flat mip texture too, so it never jumps)
       if (name === 'top' && m === 'tiling-virtual') continue;
       await set(page, m, { grads: 'implicit' });
-      const bad = pixelDiff(rep, await captureCanvas(page));
+      const bad = diffStats(rep, await captureCanvas(page));
       console.log(`${m} grads=implicit (negative control): off ${bad.off}, max ${bad.max}`);
       expect(bad.off, `${m} with grads=implicit must show seams: off ${bad.off}`).toBeGreaterThan(500);
       await set(page, m, { grads: 'continuous' });

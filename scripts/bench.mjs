@@ -9,15 +9,12 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
 import { createServer } from 'vite';
 import { GPU_ARGS, chromiumPath } from './chromium.mjs';
+import { median } from './stats.mjs';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 7);
 const FILE = 'shaders/techniques/triplanar.glsl';
 const QUERY = '?technique=triplanar&size=480x270&gui=0';
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
 const fmt = (xs) => `${median(xs).toFixed(1)} ms (min ${Math.min(...xs).toFixed(1)}, max ${Math.max(...xs).toFixed(1)}, n=${xs.length})`;
 
 const server = await createServer({ server: { port: 5310, strictPort: true, host: '127.0.0.1' }, logLevel: 'error' });

@@ -11,9 +11,10 @@ const run = (cmd, args, env = {}) =>
 
 mkdirSync('test-results', { recursive: true });
 // outside test-results/: Playwright empties that folder when it starts
-const UNIT = join(mkdtempSync(join(tmpdir(), 'texture-lab-unit-')), 'unit.json');
+const UNIT_DIR = mkdtempSync(join(tmpdir(), 'texture-lab-unit-'));
+const UNIT = join(UNIT_DIR, 'unit.json');
 const E2E = 'test-results/e2e.json';
-for (const f of [UNIT, E2E]) rmSync(f, { force: true });
+rmSync(E2E, { force: true });
 
 const tsc = run('npx', ['tsc', '--noEmit']);
 if (tsc !== 0) console.error('type check failed');
@@ -33,6 +34,7 @@ function e2eCounts() {
 }
 
 const u = unitCounts();
+rmSync(UNIT_DIR, { recursive: true, force: true });
 const e = e2eCounts();
 const passed = u.passed + e.passed;
 const failed = u.failed + e.failed + (tsc === 0 ? 0 : 1) + (unitStatus !== 0 && u.failed === 0 ? 1 : 0) + (e2eStatus !== 0 && e.failed === 0 ? 1 : 0);

@@ -57,6 +57,8 @@ export class App {
   readonly safeMode: SafeMode;
   readonly mouse: Mouse;
   private dirty = true;
+  /** iMouse of the frame being drawn: read once per frame, so every draw of it (A, B, diff, reference) sees the click. */
+  private frameMouse: [number, number, number, number] | undefined;
   private compositorErrors = '[]';
   private afterFrame: (() => void)[] = [];
   private firstFrame: (() => void) | undefined;
@@ -248,7 +250,7 @@ export class App {
       iTimeDelta: this.clock.delta,
       iFrameRate: this.clock.fps,
       iFrame: this.clock.frame,
-      iMouse: this.mouse.uniform(),
+      iMouse: this.frameMouse ?? this.mouse.peek(), // outside a frame (probes, lab calls): leave the click for it
       iDate: dateUniform(new Date()),
       iSampleRate: 44100,
       iChannelTime: [this.clock.time, this.clock.time, this.clock.time, this.clock.time],
@@ -301,6 +303,7 @@ export class App {
       }
       this.safeMode.beforeDraw();
       const d0 = performance.now();
+      this.frameMouse = this.mouse.uniform();
       const complete = this.compositor.draw();
       drawMs = performance.now() - d0;
       this.safeMode.afterDraw();
@@ -321,6 +324,7 @@ export class App {
       this.appErrors = [{ file: '<app>', line: 0, message: `frame failed: ${(e as Error).message}` }];
       this.events.messages?.();
     } finally {
+      this.frameMouse = undefined;
       this.cpuMs.push(performance.now() - t0 - drawMs);
       if (this.cpuMs.length > 240) this.cpuMs.shift();
     }

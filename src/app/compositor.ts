@@ -11,6 +11,9 @@ import type { App, ProgramRun } from './app';
 /** Reference strips are sized so one frame costs about this many plain frames. */
 const REFERENCE_FRAME_COST = 4;
 
+/** Rows of one reference strip for an image `height` rows high at N x N rays per pixel. */
+export const referenceStripRows = (height: number, n: number): number => Math.max(1, Math.round((height * REFERENCE_FRAME_COST) / (n * n)));
+
 export class Compositor {
   /** Technique B of an A/B comparison. */
   compare: Technique | undefined;
@@ -59,19 +62,22 @@ export class Compositor {
     const { width: w, height: h } = app.canvas;
     this.errors = [];
     if (app.params.quality === 'reference') return this.drawReference(w, h);
-    const call = app.drawCall();
+    const info = app.programs.current?.info;
+    if (!info) return true;
+    const diff = app.params.view === 'diff';
+    const b = this.compare ? this.runB(diff ? 'shaded' : undefined) : undefined;
+    this.pin(b?.info);
+    // A: in the difference view its shaded image, else the current state as it is
+    const call = app.drawCall({}, diff && b ? { info, tech: app.tech, params: { ...app.params, view: 'shaded' } } : undefined);
     if (!call) return true;
-    const b = this.compare ? this.runB(app.params.view === 'diff' ? 'shaded' : undefined) : undefined;
-    app.programs.pinned = new Set(b ? [b.info] : []);
     if (!b) {
       app.drawer.draw(call);
       return true;
     }
     const callB = app.drawCall({}, b);
     if (!callB) return true;
-    if (app.params.view === 'diff') {
-      const callA = app.drawCall({}, { info: call.info, tech: app.tech, params: { ...app.params, view: 'shaded' } });
-      if (!callA) return true;
+    if (diff) {
+      const callA = call;
       this.a.ensure(w, h);
       this.b.ensure(w, h);
       app.drawer.draw(callA, this.a.framebuffer);
@@ -86,26 +92,35 @@ export class Compositor {
     return true;
   }
 
+  /** Keep `info` (B, the reference) from eviction while it is drawn; a new set only when it changes. */
+  private pin(info: ProgramRun['info'] | undefined): void {
+    const pinned = this.app.programs.pinned;
+    if (info ? pinned.size === 1 && pinned.has(info) : pinned.size === 0) return;
+    this.app.programs.pinned = new Set(info ? [info] : []);
+  }
+
   /** One strip of the reference per frame, top to bottom, over the plain image; then it holds. */
   private drawReference(w: number, h: number): boolean {
     const app = this.app;
     const run = this.runReference(app.tech);
     const n = Math.round(Number(app.params.samples ?? 8));
     const call = run && app.drawCall({ u_footprint: 0, u_refN: n }, run);
-    const plain = app.drawCall();
-    if (!call || !plain) {
+    if (!call) {
+      const plain = app.drawCall();
       if (plain) app.drawer.draw(plain);
       return true;
     }
-    app.programs.pinned = new Set([call.info]);
+    this.pin(call.info);
     const key = JSON.stringify([app.programs.version, app.channels.generation, app.tech.slug, app.params, app.clock.time, w, h]);
     if (this.ref.ensure(w, h) || key !== this.refKey) {
+      const plain = app.drawCall();
+      if (!plain) return true;
       this.refKey = key;
       this.refRow = h;
       app.drawer.draw(plain, this.ref.framebuffer); // the plain image until the strips cover it
     }
     if (this.refRow > 0) {
-      const rows = Math.max(1, Math.round((h * REFERENCE_FRAME_COST) / (n * n)));
+      const rows = referenceStripRows(h, n);
       const y = Math.max(0, this.refRow - rows);
       app.drawer.draw(call, this.ref.framebuffer, [0, y, w, this.refRow - y]);
       this.refRow = y;

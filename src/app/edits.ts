@@ -55,12 +55,6 @@ export class Edits {
     }
   }
 
-  /** Is the file's shown text different from the version it started from? */
-  modified(path: string): boolean {
-    const e = this.map.get(path);
-    return e !== undefined && e.text !== e.base;
-  }
-
   /** Shipped files overlaid with the edits. */
   overlay(shipped: ReadonlyMap<string, string>): Map<string, string> {
     const out = new Map(shipped);

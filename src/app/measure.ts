@@ -2,6 +2,7 @@
 // fetches per textured pixel, GPU time of the draw (interleaved, warmed up, median and min-max)
 // beside the untextured scene, PSNR/SSIM against the ground-truth reference, and A against B.
 import { rendererName } from '../gl/context';
+import { readRgba } from '../gl/draw';
 import { RenderTarget } from '../gl/targets';
 import { GpuTimer, type TimingMethod, type TimingSummary, nextFrame, summarize } from '../gl/timer';
 import { psnr, ssim } from '../metrics/image-metrics';
@@ -9,6 +10,7 @@ import { type ParamValues, carryOver, coerce } from '../params';
 import { ONE_FETCH_BASELINE, UNTEXTURED } from '../registry/baselines';
 import { type Technique, findTechnique } from '../techniques';
 import type { App, ProgramRun } from './app';
+import { referenceStripRows } from './compositor';
 
 export interface FetchStats {
   mean: number;
@@ -106,15 +108,14 @@ export async function referencePixels(app: App, run: ProgramRun, n: number): Pro
   const target = new RenderTarget(app.drawer.gl);
   try {
     target.ensure(call.width, call.height);
-    const rows = Math.max(1, Math.round((call.height * 4) / (n * n)));
+    const rows = referenceStripRows(call.height, n);
     for (let y = 0; y < call.height; y += rows) {
       app.drawer.draw(call, target.framebuffer, [0, y, call.width, Math.min(rows, call.height - y)]);
       await nextFrame();
     }
     const gl = app.drawer.gl;
     gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
-    const px = new Uint8Array(call.width * call.height * 4);
-    gl.readPixels(0, 0, call.width, call.height, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const px = readRgba(gl, call.width, call.height);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     return px;
   } finally {

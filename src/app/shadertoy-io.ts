@@ -21,13 +21,11 @@ export async function importInto(app: App, text: unknown): Promise<string> {
   const parsed = parseShadertoy(text);
   if (!parsed.ok) throw new Error(parsed.message);
   const tech = app.workspace.addImported(parsed.shader);
-  const previous = app.tech;
   const ok = app.programs.build(tech, app.workspace.sources());
   if (!ok) {
     const errs = app.programs.errors.slice(0, 5).map((e) => `${e.file}:${e.line}: ${e.message}`).join('\n');
     app.workspace.removeImported(tech.slug);
-    app.programs.build(previous, app.workspace.sources()); // the previous program is cached: no recompile
-    app.rebuild();
+    app.rebuild(); // the failed build left the previous program current
     throw new Error(`The imported shader does not compile here:\n${errs || 'unknown compile error'}`);
   }
   app.setTechnique(tech.slug);

@@ -18,8 +18,8 @@ export interface DrawCall {
 
 export class Drawer {
   private readonly vao: WebGLVertexArrayObject;
-  /** Sampler-uniform locations per program: looked up once (a lookup can stall on the GPU process). */
-  private readonly samplerLocs = new WeakMap<WebGLProgram, (WebGLUniformLocation | null)[]>();
+  /** Programs whose sampler uniforms are set (looked up once: a lookup can stall on the GPU process). */
+  private readonly samplersSet = new WeakSet<WebGLProgram>();
   constructor(readonly gl: GL) {
     // attribute-less full-screen triangle (the vertex shader uses gl_VertexID)
     this.vao = gl.createVertexArray();
@@ -40,15 +40,15 @@ export class Drawer {
       gl.bindTexture(gl.TEXTURE_2D, c?.texture ?? null);
       gl.bindSampler(unit, c?.sampler ?? null);
     });
-    // sampler uniforms point at fixed units; twgl's setters would bind textures themselves
-    let locs = this.samplerLocs.get(call.info.program);
-    if (!locs) {
-      locs = [0, 1, 2, 3].map((u) => gl.getUniformLocation(call.info.program, `iChannel${u}`));
-      this.samplerLocs.set(call.info.program, locs);
+    // sampler uniforms point at fixed units (twgl's setters would bind textures themselves); a
+    // program keeps uniform values, so they are set once, the first time it is drawn
+    if (!this.samplersSet.has(call.info.program)) {
+      [0, 1, 2, 3].forEach((unit) => {
+        const loc = gl.getUniformLocation(call.info.program, `iChannel${unit}`);
+        if (loc) gl.uniform1i(loc, unit);
+      });
+      this.samplersSet.add(call.info.program);
     }
-    locs.forEach((loc, unit) => {
-      if (loc) gl.uniform1i(loc, unit);
-    });
     twgl.setUniforms(call.info, call.uniforms);
     gl.bindVertexArray(this.vao);
     gl.drawArrays(gl.TRIANGLES, 0, 3);

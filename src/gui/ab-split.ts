@@ -43,8 +43,7 @@ export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElem
   divider.addEventListener('pointermove', (e) => {
     if (!divider.hasPointerCapture(e.pointerId)) return;
     const r = canvas.getBoundingClientRect();
-    app.setSplit(Math.min(1, Math.max(0, (e.clientX - r.left) / r.width)));
-    update();
+    app.setSplit(Math.min(1, Math.max(0, (e.clientX - r.left) / r.width))); // its state event moves the overlay
   });
   divider.addEventListener('pointerup', (e) => divider.releasePointerCapture(e.pointerId));
   window.addEventListener('resize', update);

@@ -13,6 +13,8 @@ import { resolveIncludes } from '../shaders/includes';
 import { button } from './dom';
 
 const DEBOUNCE_MS = 350;
+/** A file's #include lines: what decides which files the technique's tabs list. */
+const includeLines = (text: string): string => text.split('\n').filter((l) => /^\s*#\s*include\b/.test(l)).join('\n');
 
 export interface Editor {
   /** The technique or the sources changed: refresh tabs, text and markers. */
@@ -58,9 +60,12 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     // highest precedence: basicSetup binds Mod-Enter to "insert blank line"
     Prec.highest(keymap.of([{ key: 'Mod-Enter', run: compileNow, preventDefault: true }])),
     EditorView.updateListener.of((u) => {
+      states.set(path, u.state); // cursor, selection and undo history survive a tab switch or reload
       if (!u.docChanged) return;
-      app.workspace.edit(path, u.state.doc.toString()); // persisted at once: nothing is lost
-      renderTabs();
+      const text = u.state.doc.toString();
+      app.workspace.edit(path, text); // persisted at once: nothing is lost
+      // the tab list changes only with the #include lines: resolve the includes again only then
+      renderTabs(includeLines(text) !== includeLines(u.startState.doc.toString()));
       window.clearTimeout(timer);
       timer = window.setTimeout(compileNow, DEBOUNCE_MS);
     }),
@@ -96,8 +101,10 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     return all.filter((g) => g.endsWith(`/${name}`) || g === name).length > 1 ? f.split('/').slice(-2).join('/') : name;
   };
 
-  const renderTabs = (): void => {
-    const listed = files();
+  let listed: { path: string; deep: boolean }[] = [];
+  /** Redraw the tabs and buttons; `resolve`: the file list may have changed, walk the includes again. */
+  const renderTabs = (resolve: boolean): void => {
+    if (resolve || listed.length === 0) listed = files();
     const all = listed.map((f) => f.path);
     tabs.replaceChildren(
       ...listed.map(({ path: f, deep }) => {
@@ -115,7 +122,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     app.workspace.revert(path);
     states.delete(path);
     view.setState(stateFor(path));
-    renderTabs();
+    renderTabs(true);
     compileNow();
   });
   const save = saveToDisk
@@ -148,8 +155,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
       row.append(
         document.createTextNode(`${f} changed on disk while you have browser edits of it. `),
         button('load disk version', 'discard your edit and show the file from disk', () => {
-          app.workspace.edits.revert(f);
-          app.workspace.setShipped(app.workspace.shipped);
+          app.workspace.revert(f);
           states.delete(f);
           refresh();
           compileNow();
@@ -167,7 +173,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     path = p;
     title.textContent = p;
     view.setState(stateFor(p));
-    renderTabs();
+    renderTabs(false);
     mark();
   };
 
@@ -184,7 +190,8 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   };
 
   const refresh = (): void => {
-    if (!files().some((f) => f.path === path)) path = app.tech.file;
+    listed = files();
+    if (!listed.some((f) => f.path === path)) path = app.tech.file;
     show(path);
     renderNotice();
   };

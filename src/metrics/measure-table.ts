@@ -4,6 +4,11 @@ import { formatPsnr } from './image-metrics';
 
 export const MEASURE_HEADER = ['technique', 'fetches mean / max', 'GPU ms median (min–max)', '× untextured', '× 1-fetch repeat', 'PSNR vs ref (dB)', 'SSIM vs ref'];
 
+/** One Markdown table row; `|` inside a cell is escaped. */
+export const line = (cells: readonly (string | number)[]): string => `| ${cells.map((c) => String(c).replace(/\|/g, '\\|')).join(' | ')} |`;
+/** A Markdown table: header, separator, rows. */
+export const table = (head: readonly string[], rows: readonly (readonly (string | number)[])[]): string[] => [line(head), line(head.map(() => '---')), ...rows.map(line)];
+
 const ms = (v: number): string => (v < 1 ? v.toFixed(3) : v.toFixed(2));
 
 export function measureRows(m: Measurement): string[][] {
@@ -30,6 +35,5 @@ export function measureNotes(m: Measurement): string[] {
 }
 
 export function measureMarkdown(m: Measurement): string {
-  const line = (cells: readonly string[]): string => `| ${cells.map((c) => c.replace(/\|/g, '\\|')).join(' | ')} |`;
-  return [line(MEASURE_HEADER), line(MEASURE_HEADER.map(() => '---')), ...measureRows(m).map(line), '', ...measureNotes(m).map((n) => `- ${n}`), ''].join('\n');
+  return [...table(MEASURE_HEADER, measureRows(m)), '', ...measureNotes(m).map((n) => `- ${n}`), ''].join('\n');
 }

@@ -1,8 +1,7 @@
 // Number and table formatting for the report's Markdown. Pure.
 import type { Region } from './types';
 
-export const line = (cells: readonly (string | number)[]): string => `| ${cells.map((c) => String(c).replace(/\|/g, '\\|')).join(' | ')} |`;
-export const table = (head: readonly string[], rows: readonly (readonly (string | number)[])[]): string[] => [line(head), line(head.map(() => '---')), ...rows.map(line)];
+export { line, table } from '../metrics/measure-table';
 export const db = (v: number): string => (Number.isFinite(v) ? v.toFixed(2) : v > 0 ? '∞' : '—');
 export const f2 = (v: number): string => (Number.isFinite(v) ? v.toFixed(2) : '—');
 export const f3 = (v: number): string => (Number.isFinite(v) ? v.toFixed(3) : '—');

@@ -1,11 +1,11 @@
 // The report's measured sections (1-5) as Markdown lines. Pure: every number from the ReportData.
-import { measureRows } from '../metrics/measure-table';
+import { MEASURE_HEADER, measureRows } from '../metrics/measure-table';
 import { THRESHOLDS, brokenCues, jumpPlace } from './claims';
 import { f2, f3, ms, pct, region, table } from './format';
 import { REPEAT, type ReportData, TILING_METHODS } from './types';
 
 export function costTable(d: ReportData): string[] {
-  const head = ['technique', 'fetches mean / max', 'GPU ms median (min–max)', '× untextured', '× 1-fetch repeat', 'PSNR vs ref (dB)', 'SSIM vs ref', 'away from silhouettes: PSNR / SSIM'];
+  const head = [...MEASURE_HEADER, 'away from silhouettes: PSNR / SSIM'];
   const rows = measureRows(d.table).map((r) => {
     const inner = d.tableInterior[r[0] ?? ''];
     return [...r, inner ? region(inner) : '—'];

@@ -4,6 +4,8 @@ import { THRESHOLDS, claims } from './claims';
 import { db, f2, f4, params, pct, table } from './format';
 import { blendSection, costTable, gradientsSection, rayDiffSection, tilingSection } from './markdown-sections';
 import { type ReportData, VIEWS } from './types';
+// @ts-expect-error: plain ES module shared with the GPU report script, no type declarations
+import { END, START } from '../../scripts/gpu/gpu-section.mjs';
 
 function header(d: ReportData): string[] {
   const o = d.options;
@@ -71,9 +73,9 @@ function claimsSection(d: ReportData): string[] {
   ];
 }
 
-/** Markers of the real-GPU section `npm run report:gpu` splices in (scripts/gpu/gpu-section.mjs). */
-export const GPU_START = '<!-- gpu:start -->';
-export const GPU_END = '<!-- gpu:end -->';
+/** Markers of the real-GPU section `npm run report:gpu` splices in: scripts/gpu/gpu-section.mjs owns them. */
+export const GPU_START = START as string;
+export const GPU_END = END as string;
 
 /** The new report with the previous report's GPU section (if any) kept at its end. */
 export function keepGpuSection(report: string, previous: string): string {

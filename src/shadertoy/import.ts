@@ -2,6 +2,7 @@
 // marked by a "// Common" / "// Image" split) or JSON in either dialect (REST API {"Shader": ...},
 // the site's save format [...], {"Shaders": [...]}). Never throws: returns a result with a clear
 // message naming what is wrong or unsupported. Pure code.
+import { clip } from '../params';
 import type { TextureName } from '../scene-params';
 import { textureForMedia } from './media';
 
@@ -30,8 +31,6 @@ const isObj = (v: unknown): v is Record<string, unknown> => typeof v === 'object
 const str = (v: unknown): string | undefined => (typeof v === 'string' ? v : undefined);
 const HAS_MAIN_IMAGE = /\bvoid\s+mainImage\s*\(/;
 const PASS_NAMES: Record<string, string> = { buffer: 'a Buffer pass', sound: 'a Sound pass', cubemap: 'a Cubemap pass' };
-/** Quoted input stays short in messages, however long the field it came from. */
-const clip = (s: string, n = 40): string => (s.length > n ? `${s.slice(0, n)}…` : s);
 
 export function parseShadertoy(text: unknown): ImportResult {
   if (typeof text !== 'string') return fail('Import expects text: Shadertoy code or a Shadertoy JSON file.');

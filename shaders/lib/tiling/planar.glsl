@@ -1,17 +1,16 @@
-// tilingPlanar / tilingPlanes: the planar uv the texture-repetition techniques tile, with its
+// tilingBlend / tilingAxisPlane: the planar uv the texture-repetition techniques tile, with its
 // derivatives. The ground (normal +y) always gets exactly p.xz. An object gets, per axis, the plane
 // x: p.zy, y: p.xz, z: p.xy (walls show the texture upright), chosen one of two ways:
-// - tilingPlanar, "dominant": the plane of the normal's dominant axis only. One evaluation per
+// - tilingBlend(n, false), "dominant": the plane of the normal's dominant axis only. One evaluation per
 //   pixel, so every technique costs its own fetch count (1, 4, 9, 3) everywhere; the price is a
 //   visible content seam where the dominant axis switches on curved objects (the derivatives are
 //   swizzled like the coordinates, so it is not a mip seam).
-// - tilingBlend, "biplanar": the major and median axis planes with biplanar mapping's weights
+// - tilingBlend(n, true), "biplanar": the major and median axis planes with biplanar mapping's weights
 //   (sampleBiplanarPlanes, k = 8), so the switch is a smooth blend and the seam is gone. Where the
 //   median weight is 0 (the ground, flat faces, most of each object) the technique still runs once;
 //   only in the blend bands does it run twice (2x its fetches there).
 // Mapping after Inigo Quilez, https://iquilezles.org/articles/biplanar ; tiling per
 // https://iquilezles.org/articles/texturerepetition
-//   vec2 tilingPlanar(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, out vec2 dx, out vec2 dy)
 //   TilingBlend tilingBlend(vec3 n, bool biplanar)
 //   TilingPlane tilingAxisPlane(vec3 p, vec3 dpdx, vec3 dpdy, int axis)
 //   "p" point being textured (already scaled to tiles), "n" unit normal, "dpdx"/"dpdy" world-space
@@ -42,12 +41,6 @@ int tilingDominantAxis(vec3 n) {
     vec3 a = abs(n);
     if (a.y >= a.x && a.y >= a.z) return 1;
     return a.x >= a.z ? 0 : 2;
-}
-
-vec2 tilingPlanar(vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, out vec2 dx, out vec2 dy) {
-    TilingPlane t = tilingAxisPlane(p, dpdx, dpdy, tilingDominantAxis(n));
-    dx = t.dx; dy = t.dy;
-    return t.uv;
 }
 
 TilingBlend tilingBlend(vec3 n, bool biplanar) {
