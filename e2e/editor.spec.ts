@@ -137,3 +137,15 @@ test('with the editor open the picture keeps its room, however long the code lin
   }
   expect(consoleErrors).toEqual([]);
 });
+
+test('switching tabs keeps a file\'s undo history', async ({ page, consoleErrors }) => {
+  await openLab(page, QUERY);
+  const line = await page.locator('#editor .cm-line').evaluateAll((ls) => ls.findIndex((l) => l.textContent?.includes('fragColor = sceneColor(h, albedo);')) + 1);
+  await typeAtEndOfLine(page, line, ' // undo me');
+  await page.locator('#editor .tab[data-path="lib/scene/footprint.glsl"]').click();
+  await page.locator('#editor .tab[data-path="techniques/triplanar.glsl"]').click();
+  await page.locator('#editor .cm-line').nth(0).click();
+  await page.keyboard.press('Control+z');
+  await expect(page.locator('#editor .cm-line').nth(line - 1)).not.toContainText('undo me');
+  expect(consoleErrors).toEqual([]);
+});
