@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 // @ts-expect-error: plain ES module of the GPU report script, no type declarations
-import { END, START, gpuSummary, renderAttempts, renderGpuSection, spliceGpuSection } from '../scripts/gpu/gpu-section.mjs';
+import { END, START, gpuSummary, gpuTargets, renderAttempts, renderGpuSection, spliceGpuSection } from '../scripts/gpu/gpu-section.mjs';
+// @ts-expect-error: plain ES module of the GPU report script, no type declarations
+import { variants } from '../scripts/gpu/variants.mjs';
 
 const head = (w: number, h: number) => ({ renderer: 'GPU X', version: 'ES 3.2', width: w, height: h });
 const row = (technique: string, ms: number[]) => ({ technique, ms, lumaStd: 10 });
@@ -33,6 +35,27 @@ describe('GPU report section', () => {
     expect(twice).toBe(once);
     expect(once.split(START)).toHaveLength(2);
     expect(once.indexOf(END)).toBeGreaterThan(once.indexOf(START));
+  });
+});
+
+describe('cost targets and options on the GPU', () => {
+  const size = (rows: Record<string, number>) => [head(100, 100), ...Object.entries(rows).map(([t, v]) => row(t, [v]))];
+  it('judges each target from the ratio at every size', () => {
+    const s = gpuSummary([size({ 'tiling-offset': 2, 'tiling-hex': 2.3, 'tiling-histogram': 2.5, biplanar: 4, 'biplanar-adaptive': 4.1 })]);
+    expect(s.targets.map((t: { verdict: string }) => t.verdict)).toEqual(['met', 'missed (1.250×)', 'met']);
+    expect(s.targets[0].measurement).toBe('100x100: 2.300 vs 2.000 ms (1.150×)');
+    expect(gpuTargets([])[0].verdict).toBe('not measured');
+  });
+  it('lists options beside their technique, not in the main table', () => {
+    const md = renderGpuSection(gpuSummary([size({ untextured: 1, triplanar: 4, 'triplanar+normals=rnm': 6, 'ray-differentials': 2, 'ray-differentials+left=same+derivatives=cone': 3 })]));
+    expect(md).toContain('| triplanar | normals=rnm | 6.00 | 1.50× |');
+    expect(md).toContain('| ray-differentials | left=same, derivatives=cone | 3.00 | 1.50× |');
+    expect(md).not.toContain('| triplanar+normals=rnm |');
+  });
+  it('prepares the options only for techniques that exist, named slug+param=value', () => {
+    const v = variants(['triplanar', 'tiling-hex']);
+    expect(v.map((x: { name: string }) => x.name)).toEqual(['triplanar+normals=naive', 'triplanar+normals=udn', 'triplanar+normals=whiteout', 'triplanar+normals=rnm', 'tiling-hex+blend=variance']);
+    expect(v[3]).toEqual({ name: 'triplanar+normals=rnm', slug: 'triplanar', params: { normals: 'rnm' } });
   });
 });
 

@@ -87,7 +87,7 @@ static GLuint compile(GLenum type, const char *src, const char *name) {
 static const char *VS = "#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
 
 typedef struct { char name[64]; GLuint tex; } Texture;
-static Texture textures[8];
+static Texture textures[32];
 static int ntextures;
 
 static GLuint texture_named(const char *dir, const char *name) {
@@ -96,22 +96,35 @@ static GLuint texture_named(const char *dir, const char *name) {
     snprintf(path, sizeof path, "%s/tex/%s.size", dir, name);
     char *size = slurp(path, NULL);
     if (!size) die("missing texture size");
+    if (ntextures == (int)(sizeof textures / sizeof textures[0])) die("too many textures");
     int w = 0, h = 0;
-    sscanf(size, "%d %d", &w, &h);
-    snprintf(path, sizeof path, "%s/tex/%s.rgba", dir, name);
+    char kind[16] = "";
+    sscanf(size, "%d %d %15s", &w, &h, kind);
+    /* "float": a data table (RGBA float32 rows, as the lab's RGBA16F lookup tables), linear between
+       entries, clamped, no mips; otherwise an RGBA8 image with the page's sampler state */
+    int table = !strcmp(kind, "float");
+    snprintf(path, sizeof path, "%s/tex/%s.%s", dir, name, table ? "f32" : "rgba");
     long len = 0;
     char *px = slurp(path, &len);
-    if (!px || len != (long)w * h * 4) die("bad texture data");
+    if (!px || len != (long)w * h * 4 * (table ? 4 : 1)) die("bad texture data");
     GLuint t;
     glGenTextures(1, &t);
     glBindTexture(GL_TEXTURE_2D, t);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glTexParameterf(GL_TEXTURE_2D, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY_EXT */, 8.0f); /* the app's default */
+    if (table) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, w, h, 0, GL_RGBA, GL_FLOAT, px);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    } else {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        glTexParameterf(GL_TEXTURE_2D, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY_EXT */, 8.0f); /* the app's default */
+    }
     free(px);
     free(size);
     snprintf(textures[ntextures].name, sizeof textures[0].name, "%s", name);
@@ -119,7 +132,7 @@ static GLuint texture_named(const char *dir, const char *name) {
     return textures[ntextures++].tex;
 }
 
-typedef struct { char slug[64]; GLuint prog; GLuint tex[4]; } Tech;
+typedef struct { char slug[96]; GLuint prog; GLuint tex[4]; } Tech;
 
 /* Apply "name v0 v1 ..." lines to the program's active uniforms, by their declared types. */
 static void set_uniforms(GLuint prog, const char *text, int width, int height) {

@@ -37,7 +37,7 @@ export function gpuSummary(runs, info = '') {
   sizes.sort((a, b) => a.width - b.width);
   // the harness's progress lines say nothing about the machine
   const facts = info.split('\n').filter((l) => l.trim() && !/^compiling /.test(l)).join('\n');
-  return { renderer, version, info: facts, sizes, claims: gpuClaims(sizes) };
+  return { renderer, version, info: facts, sizes, claims: gpuClaims(sizes), targets: gpuTargets(sizes) };
 }
 
 const rel = (a, b) => (a && b ? a / b - 1 : NaN);
@@ -64,7 +64,7 @@ export function gpuClaims(sizes) {
         ? 'contradicted on this GPU: biplanar is slower at every size'
         : `not distinguishable on this GPU (within ±${SAME * 100}% or mixed)`,
   };
-  const methods = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual'];
+  const methods = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual', 'tiling-hex', 'tiling-histogram'];
   const c8 = sizes.map((s) => {
     const t = methods.map((m) => [m, s.rows[m]?.medianMs]).filter(([, v]) => v !== undefined);
     t.sort((a, b) => a[1] - b[1]);
@@ -72,13 +72,43 @@ export function gpuClaims(sizes) {
   });
   const cheapest = c8.every((x) => x.order[0]?.[0] === 'tiling-virtual');
   const claim8 = {
-    claim: 'Method B (virtual pattern) is the best real-time choice (cost vs quality)',
+    claim: 'Method B (virtual pattern) is the best real-time choice (cost vs quality); cost among all the repetition breakers',
     measurement: c8.map((x) => `${x.size}: ${x.order.map(([m, v]) => `${m.replace('tiling-', '')} ${v.toFixed(3)} ms`).join(' < ')}`).join('; '),
     verdict: cheapest
-      ? 'confirmed on cost: the cheapest of the three repetition breakers at every size (quality: see the periodicity table above)'
+      ? 'confirmed on cost: the cheapest repetition breaker at every size (quality: see the periodicity table above)'
       : 'contradicted on cost: another method is cheaper here (quality: see the periodicity table above)',
   };
   return [claim3, claim8];
+}
+
+/** The cost targets of the newer methods, each a ratio to the method it must stay close to. */
+export const GPU_TARGETS = [
+  { technique: 'tiling-hex', base: 'tiling-offset', max: 1.2 },
+  { technique: 'tiling-histogram', base: 'tiling-offset', max: 1.2 },
+  { technique: 'biplanar-adaptive', base: 'biplanar', max: 1.05 },
+];
+
+export function gpuTargets(sizes) {
+  return GPU_TARGETS.map((t) => {
+    const at = sizes.map((s) => ({ size: `${s.width}x${s.height}`, a: s.rows[t.technique]?.medianMs, b: s.rows[t.base]?.medianMs })).filter((x) => x.a !== undefined && x.b !== undefined);
+    const ratios = at.map((x) => x.a / x.b);
+    return {
+      target: `${t.technique} ≤ ${t.max}× ${t.base}`,
+      measurement: at.map((x, i) => `${x.size}: ${x.a.toFixed(3)} vs ${x.b.toFixed(3)} ms (${ratios[i].toFixed(3)}×)`).join('; '),
+      verdict: at.length === 0 ? 'not measured' : ratios.every((r) => r <= t.max) ? 'met' : `missed (${Math.max(...ratios).toFixed(3)}×)`,
+    };
+  });
+}
+
+/** Rows named "slug+param=value": an option's cost beside the technique at its defaults. */
+export function optionCosts(size) {
+  return Object.entries(size.rows)
+    .filter(([name]) => name.includes('+'))
+    .map(([name, r]) => {
+      const base = name.split('+')[0];
+      const b = size.rows[base]?.medianMs;
+      return { name, base, option: name.slice(base.length + 1).replace(/\+/g, ', '), ms: r.medianMs, vsBase: b ? r.medianMs / b : null };
+    });
 }
 
 const ms = (v) => (v === undefined || v === null || Number.isNaN(v) ? '—' : v < 1 ? v.toFixed(3) : v.toFixed(2));
@@ -100,8 +130,21 @@ export function renderGpuSection(s, chromium = []) {
   );
   for (const size of s.sizes) {
     out.push(`### ${size.width}×${size.height}`, '', '| technique | GPU ms median (min–max) | draws | × untextured | × 1-fetch repeat |', '| --- | --- | --- | --- | --- |');
-    const order = Object.entries(size.rows).sort((a, b) => (a[0] === 'untextured' ? -1 : b[0] === 'untextured' ? 1 : 0));
+    const order = Object.entries(size.rows)
+      .filter(([t]) => !t.includes('+'))
+      .sort((a, b) => (a[0] === 'untextured' ? -1 : b[0] === 'untextured' ? 1 : 0));
     for (const [t, r] of order) out.push(`| ${t} | ${ms(r.medianMs)} (${ms(r.minMs)}–${ms(r.maxMs)}) | ${r.draws} | ${x(r.vsUntextured)} | ${x(r.vsOneFetch)} |`);
+    out.push('');
+    const options = optionCosts(size);
+    if (options.length > 0) {
+      out.push(`Options at ${size.width}×${size.height} (same rounds, interleaved with the rows above):`, '', '| technique | option | GPU ms median | × the technique at its defaults |', '| --- | --- | --- | --- |');
+      for (const o of options) out.push(`| ${o.base} | ${o.option} | ${ms(o.ms)} | ${x(o.vsBase)} |`);
+      out.push('');
+    }
+  }
+  if ((s.targets ?? []).some((t) => t.verdict !== 'not measured')) {
+    out.push('### Cost targets of the newer methods', '', '| target | measurement (GPU median) | verdict |', '| --- | --- | --- |');
+    for (const t of s.targets) out.push(`| ${t.target} | ${t.measurement || '—'} | **${t.verdict}** |`);
     out.push('');
   }
   out.push(...(s.chromiumLines ?? []));

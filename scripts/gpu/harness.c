@@ -14,7 +14,7 @@
  */
 #include "gl-common.h"
 
-#define MAX_TECH 32
+#define MAX_TECH 64
 
 int main(int argc, char **argv) {
     if (argc < 6) die("usage: harness <dir> <width> <height> <rounds> <warmup>");

@@ -17,10 +17,25 @@ import { chromium } from 'playwright-core';
 import { createServer } from 'vite';
 import { GPU_ARGS, chromiumPath } from '../chromium.mjs';
 import { bandwidthSummary } from './bandwidth-section.mjs';
+import { variants } from './variants.mjs';
 import { annotateClaims, gpuSummary, renderChromium, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
 
 const OUT = '.gpu';
 const PAYLOAD = join(OUT, 'payload');
+
+/** A shipped texture's RGBA8 rows, bottom row first, as the page uploads it (Shadertoy's vflip). */
+function readRows(name) {
+  const png = PNG.sync.read(readFileSync(`public/textures/${name}.png`));
+  const rows = Buffer.alloc(png.data.length);
+  const stride = png.width * 4;
+  for (let y = 0; y < png.height; y++) png.data.copy(rows, (png.height - 1 - y) * stride, y * stride, (y + 1) * stride);
+  return { rows, width: png.width, height: png.height };
+}
+
+function writeTexture(name, rgba, width, height) {
+  writeFileSync(join(PAYLOAD, 'tex', `${name}.rgba`), Buffer.from(rgba.buffer, rgba.byteOffset, rgba.byteLength));
+  writeFileSync(join(PAYLOAD, 'tex', `${name}.size`), `${width} ${height}\n`);
+}
 
 async function prepare() {
   rmSync(OUT, { recursive: true, force: true });
@@ -34,41 +49,57 @@ async function prepare() {
     await page.waitForFunction(() => window.lab !== undefined);
     await page.evaluate(() => window.lab.ready);
     const slugs = await page.evaluate(() => window.lab.techniques().filter((t) => !t.slug.startsWith('user-')).map((t) => t.slug));
-    const list = ['untextured', ...slugs];
+    // every technique at its defaults, then the options whose cost the report compares
+    const runs = [{ name: 'untextured', slug: 'untextured', params: {} }, ...slugs.map((slug) => ({ name: slug, slug, params: {} })), ...variants(slugs)];
+    const { buildHistogramTables, LUT_SIZE } = await server.ssrLoadModule('/src/tiling/histogram.ts');
     const textures = new Set();
-    for (const slug of list) {
+    for (const run of runs) {
       // the tiling methods as in the report's section 1: objects=dominant, each method's own cost
-      if (slug !== 'untextured') {
-        await page.evaluate(async (s) => {
-          const has = window.lab.techniques().find((t) => t.slug === s)?.params.some((p) => p.name === 'objects');
-          await window.lab.set({ technique: s, params: has ? { objects: 'dominant' } : {} });
-        }, slug);
+      if (run.slug !== 'untextured') {
+        await page.evaluate(async ({ slug, params }) => {
+          const t = window.lab.techniques().find((x) => x.slug === slug);
+          const has = (n) => t?.params.some((p) => p.name === n);
+          await window.lab.set({ technique: slug, params: { ...(has('objects') ? { objects: 'dominant' } : {}), ...params } });
+        }, run);
       }
-      const st = await page.evaluate((s) => window.lab.drawState(s === 'untextured' ? s : undefined), slug);
-      if (!st.source) throw new Error(`no source for ${slug}`);
-      writeFileSync(join(PAYLOAD, `${slug}.frag`), st.source);
+      const st = await page.evaluate((s) => window.lab.drawState(s === 'untextured' ? s : undefined), run.slug);
+      if (!st.source) throw new Error(`no source for ${run.name}`);
+      writeFileSync(join(PAYLOAD, `${run.name}.frag`), st.source);
       const uni = Object.entries(st.uniforms)
         .filter(([k]) => !/^iChannel\d$/.test(k))
         .map(([k, v]) => `${k} ${(Array.isArray(v) ? v : [v]).join(' ')}`);
-      writeFileSync(join(PAYLOAD, `${slug}.uniforms`), `${uni.join('\n')}\n`);
-      const channels = slug === 'untextured' ? [] : st.channels;
-      // channels the lab fills with data it computes (histogram-preserving tiling's Gaussianised
-      // texture and float table) are not shipped textures: the harness cannot bind them yet
+      writeFileSync(join(PAYLOAD, `${run.name}.uniforms`), `${uni.join('\n')}\n`);
+      const channels = run.slug === 'untextured' ? [] : [...st.channels];
+      // channels the lab fills with data it computes from iChannel0's image (histogram-preserving
+      // tiling's Gaussianised texture and inverse table): computed here by the same module
+      const derived = await page.evaluate(() => window.lab.techniques().find((t) => t.slug === window.lab.state().technique)?.derivedChannels ?? null);
+      if (derived && run.slug !== 'untextured') {
+        const src = channels.find((c) => c.unit === 0)?.texture;
+        if (!src) throw new Error(`${run.name}: derived channels without an iChannel0 image`);
+        if (!textures.has(`gauss-${src}`)) {
+          const img = readRows(src);
+          const t = buildHistogramTables(img.rows, img.width, img.height);
+          writeTexture(`gauss-${src}`, t.gauss, t.width, t.height);
+          writeFileSync(join(PAYLOAD, 'tex', `lut-${src}.f32`), Buffer.from(t.lut.buffer, t.lut.byteOffset, t.lut.byteLength));
+          writeFileSync(join(PAYLOAD, 'tex', `lut-${src}.size`), `${LUT_SIZE} ${3 * t.levels} float\n`);
+        }
+        textures.add(`gauss-${src}`).add(`lut-${src}`);
+        channels.push({ unit: derived.gauss, texture: `gauss-${src}`, derived: true }, { unit: derived.table, texture: `lut-${src}`, derived: true });
+      }
       const unbound = [1, 2, 3].filter((u) => new RegExp(`tilingMethod[\\s\\S]*\\biChannel${u}\\b`).test(st.source) && !channels.some((c) => c.unit === u));
-      if (unbound.length > 0) console.warn(`${slug}: iChannel${unbound.join(', iChannel')} hold data the lab computes, which the harness cannot bind: its GPU time would not be comparable`);
-      writeFileSync(join(PAYLOAD, `${slug}.channels`), channels.map((c) => `${c.unit} ${c.texture}\n`).join(''));
-      for (const c of channels) textures.add(c.texture);
+      if (unbound.length > 0) console.warn(`${run.name}: iChannel${unbound.join(', iChannel')} unbound: its GPU time would not be comparable`);
+      writeFileSync(join(PAYLOAD, `${run.name}.channels`), channels.map((c) => `${c.unit} ${c.texture}\n`).join(''));
+      for (const c of channels) {
+        if (c.derived) continue;
+        if (!textures.has(c.texture)) {
+          const img = readRows(c.texture);
+          writeTexture(c.texture, img.rows, img.width, img.height);
+        }
+        textures.add(c.texture);
+      }
     }
+    const list = runs.map((r) => r.name);
     writeFileSync(join(PAYLOAD, 'list.txt'), `${list.join('\n')}\n`);
-    for (const name of textures) {
-      const png = PNG.sync.read(readFileSync(`public/textures/${name}.png`));
-      // bottom row first, as the page uploads it (Shadertoy's vflip)
-      const rows = Buffer.alloc(png.data.length);
-      const stride = png.width * 4;
-      for (let y = 0; y < png.height; y++) png.data.copy(rows, (png.height - 1 - y) * stride, y * stride, (y + 1) * stride);
-      writeFileSync(join(PAYLOAD, 'tex', `${name}.rgba`), rows);
-      writeFileSync(join(PAYLOAD, 'tex', `${name}.size`), `${png.width} ${png.height}\n`);
-    }
     const renderer = await page.evaluate(() => window.lab.renderer());
     writeFileSync(join(OUT, 'prepared.json'), JSON.stringify({ techniques: list, textures: [...textures], swiftshaderRenderer: renderer, at: new Date().toISOString() }, null, 2));
   } finally {

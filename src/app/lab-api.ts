@@ -41,7 +41,8 @@ export interface LabSet {
 
 export interface Lab {
   ready: Promise<void>;
-  techniques(): { slug: string; title: string; fetches: number; params: readonly Param[] }[];
+  /** `derivedChannels`: units the lab fills with data computed from iChannel0's image. */
+  techniques(): { slug: string; title: string; fetches: number; params: readonly Param[]; derivedChannels?: { gauss: number; table: number } }[];
   state(): LabState;
   set(s: LabSet): Promise<LabState>;
   errors(): SourceError[];
@@ -122,7 +123,7 @@ export function createLab(app: App, renderer: string): Lab {
   });
   return {
     ready: app.ready,
-    techniques: () => allTechniques().map((t) => ({ slug: t.slug, title: t.title, fetches: t.fetches, params: t.params })),
+    techniques: () => allTechniques().map((t) => ({ slug: t.slug, title: t.title, fetches: t.fetches, params: t.params, derivedChannels: t.derivedChannels })),
     state,
     async set(s: LabSet): Promise<LabState> {
       if (s.technique !== undefined) app.setTechnique(String(s.technique));
