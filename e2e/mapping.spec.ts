@@ -364,15 +364,19 @@ test('normal maps: planar on every visible axis face (naive wrong on the negativ
     log(`normals ${r.technique} ${r.method}: ${msg}`);
     // the faces both views see: +x, -x, +y, +z, -z (the scene shows no -y face)
     for (const f of [0, 1, 2, 4, 5]) expect(r.facePixels[f], msg).toBeGreaterThan(300);
+    // all six directions without the scene (probe normal-faces), -y included
+    expect(r.axisPixels, msg).toBeGreaterThan(1000);
     if (r.method === 'naive') {
       expect(r.negWrongShare, msg).toBeGreaterThan(0.5);
       expect(r.posWrongShare, msg).toBeLessThan(0.01);
-      for (const f of [0, 2, 4]) expect(r.faceMaxDiff[f], msg).toBeLessThanOrEqual(2);
+      for (const f of [0, 2, 4]) expect(r.faceMaxDiff[f], msg).toBeLessThanOrEqual(1);
+      for (const f of [0, 2, 4]) expect(r.axisMaxDiff[f], msg).toBeLessThanOrEqual(1);
+      for (const f of [1, 3, 5]) expect(r.axisMaxDiff[f], msg).toBeGreaterThan(32);
       continue;
     }
-    // to 1/255 (a handful of pixels at the box's face borders reach 2/255)
-    for (const f of [0, 1, 2, 4, 5]) expect(r.faceOver[f]! / r.facePixels[f]!, `${msg}: face ${f}`).toBeLessThanOrEqual(0.01);
-    for (const f of [0, 1, 2, 4, 5]) expect(r.faceMaxDiff[f], `${msg}: face ${f}`).toBeLessThanOrEqual(2);
+    // to 1/255 on every exactly aligned pixel of every face
+    for (const f of [0, 1, 2, 4, 5]) expect(r.faceMaxDiff[f], `${msg}: face ${f}`).toBeLessThanOrEqual(1);
+    for (const f of [0, 1, 2, 3, 4, 5]) expect(r.axisMaxDiff[f], `${msg}: six faces, face ${f}`).toBeLessThanOrEqual(1);
     // against RNM: UDN's flatter normal crosses the light's horizon on a few pixels, the sign bug on most
     expect(r.negWrongShare, msg).toBeLessThan(0.05);
     expect(r.unitShare, msg).toBeGreaterThanOrEqual(0.999);

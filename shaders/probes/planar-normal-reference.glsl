@@ -4,7 +4,7 @@
 // normal is t.x u + t.y v + t.z a, and on the -a face (mirrored texture, relief along -a)
 // t.x u + t.y v - t.z a. With normals=udn the reference is UDN's own planar form (t.x, t.y, 1):
 // UDN drops t.z by design, so only its projection and sign are checked against this.
-// Alpha: 1 on exactly axis-aligned pixels (see below), 0.5 elsewhere. Cost: 1 fetch.
+// Compare only where the scene-axes probe marks the normal exactly aligned. Cost: 1 fetch.
 #include "../lib/scene/footprint.glsl"
 #include "../lib/sample/fetch.glsl"
 #include "../lib/debug/scene-color.glsl"
@@ -28,8 +28,5 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
         if (u_normals == NORMALS_UDN) t.z = 1.0;
         n = vec3(t.x, t.y, sign(h.nor.z) * t.z);
     }
-    // alpha 1 where the face is aligned to within 0.2/255 of a colour level (max |n| > 0.999999):
-    // scene-axes' 0.9999 leaves in-plane components up to 0.014, which every blend rightly keeps
-    float exact = max(a.x, max(a.y, a.z)) > 0.999999 ? 1.0 : 0.5;
-    fragColor = h.id == ID_SKY ? vec4(0.0) : vec4(normalize(n) * 0.5 + 0.5, exact);
+    fragColor = h.id == ID_SKY ? vec4(0.0, 0.0, 0.0, 1.0) : vec4(normalize(n) * 0.5 + 0.5, 1.0);
 }

@@ -35,6 +35,12 @@ export const PROBES: readonly Technique[] = [
     1,
     paramsOf('biplanar'),
   ),
+  probe(
+    'normal-faces',
+    'the six axis face directions drawn without the scene (six columns; bands: sampleTriplanarNormal, sampleBiplanarNormal, plain planar normal mapping of the face), view=normals colours',
+    6,
+    paramsOf('biplanar'),
+  ),
   probe('biplanar-weights', 'NaN/Inf and weight-sum flags of sampleBiplanar over every direction', 2, [k, channelParam(0, 'stones')]),
   probe(
     'ray-differentials-reference',

@@ -93,22 +93,23 @@ function normalsPart(d: ReportData): string[] {
       `*Planar*: largest channel difference (of 255) to plain planar normal mapping of the face (probe \`planar-normal-reference\`; for UDN its own planar form ` +
       `(t.x, t.y, 1)) on the exactly axis-aligned pixels, and how many differ by more than 1; *wrong side*: share of the negative (positive) face pixels where ` +
       `n·L has the other sign than RNM's; *unit*, *hemisphere*: share of textured pixels with |n| within 0.02 of 1 and within 90° of the geometric normal; ` +
-      `*relief*: mean angle between mapped and geometric normal on object pixels away from the axes, over the same on the axis faces with planar mapping.`,
+      `*relief*: mean angle between mapped and geometric normal on object pixels away from the axes, over the same on the axis faces with planar mapping. ` +
+      `The scene shows no −y face (the box stands on the ground), so *six faces* draws all six directions without the scene (probe \`normal-faces\`, ` +
+      `${n.rows[0]?.axisPixels ?? 0} pixels per face): the largest difference to planar mapping of each face, +x −x +y −y +z −z.`,
     '',
     ...table(
-      ['technique', 'normals', ...faces.filter((_, i) => i !== 3).map((f) => `planar ${f}`), 'wrong side − / +', 'unit', 'hemisphere', 'relief'],
+      ['technique', 'normals', ...faces.filter((_, i) => i !== 3).map((f) => `planar ${f}`), 'six faces', 'wrong side − / +', 'unit', 'hemisphere', 'relief'],
       n.rows.map((r) => [
         r.technique,
         r.method,
         ...[0, 1, 2, 4, 5].map((f) => `${r.faceMaxDiff[f]} (${r.faceOver[f]}/${r.facePixels[f]})`),
+        (r.axisMaxDiff ?? []).join(' '),
         `${pct(r.negWrongShare, 1)} / ${pct(r.posWrongShare, 1)}`,
         pct(r.unitShare, 1),
         pct(r.hemisphereShare, 1),
         f2(r.steepDeg / planar(r.technique)),
       ]),
     ),
-    '',
-    'The scene shows no −y face (the box stands on the ground), so that direction is not measured here.',
     '',
   ];
 }

@@ -27,11 +27,14 @@ export function probe(lab: Lab, slug: string, params: Record<string, unknown> = 
 /** Object id of the sphere in the scene-axes probe (shaders/lib/scene/sdf.glsl). */
 export const ID_SPHERE = 2;
 
-/** Per-pixel keys of the scene-axes probe: biplanar (major, median) code, object id, axis-aligned normal. */
-export function axes(lab: Lab): { planes: Uint8Array; id: Uint8Array; aligned: Mask; textured: Mask } {
+/**
+ * Per-pixel keys of the scene-axes probe: biplanar (major, median) code, object id, axis-aligned
+ * normal (max |n| > 0.9999), exactly axis-aligned normal (> 0.999999: below a colour level).
+ */
+export function axes(lab: Lab): { planes: Uint8Array; id: Uint8Array; aligned: Mask; exact: Mask; textured: Mask } {
   const img = probe(lab, 'scene-axes');
   const id = channel(img, 1);
-  return { planes: channel(img, 0), id, aligned: maskOf(channel(img, 2), (v) => v > 127), textured: maskOf(id, (v) => v > 0) };
+  return { planes: channel(img, 0), id, aligned: maskOf(channel(img, 2), (v) => v > 127), exact: maskOf(channel(img, 2), (v) => v > 223), textured: maskOf(id, (v) => v > 0) };
 }
 
 /** References the table rendered, by technique, with the parameters they were rendered with. */

@@ -29,6 +29,33 @@ const face = (g: readonly number[]): number => {
   return 2 * i + ((g[i] ?? 0) < 0 ? 1 : 0);
 };
 
+/**
+ * All six face directions without the scene (probe normal-faces): for the technique's band (0
+ * triplanar, 1 biplanar), the largest channel difference to plain planar normal mapping of each
+ * face, how many pixels differ by more than 1/255, and the pixels per face.
+ */
+function axisFaces(lab: Lab, band: number, method: string): { maxDiff: number[]; over: number[]; pixels: number } {
+  const img = probe(lab, 'normal-faces', { normals: method, k: 8 });
+  const { width: w, height: h } = img;
+  const cellH = h / 3;
+  if (!Number.isInteger(cellH)) throw new Error(`normal-faces: the height ${h} is not a multiple of 3`);
+  const maxDiff = [0, 0, 0, 0, 0, 0];
+  const over = [0, 0, 0, 0, 0, 0];
+  const count = [0, 0, 0, 0, 0, 0];
+  for (let y = 0; y < cellH; y++) {
+    for (let x = 0; x < w; x++) {
+      const f = Math.min(Math.floor((x * 6) / w), 5);
+      const p = (band * cellH + y) * w + x;
+      const r = (2 * cellH + y) * w + x;
+      const d = Math.max(...[0, 1, 2].map((j) => Math.abs((img.data[4 * p + j] ?? 0) - (img.data[4 * r + j] ?? 0))));
+      maxDiff[f] = Math.max(maxDiff[f]!, d);
+      if (d > 1) over[f]!++;
+      count[f]!++;
+    }
+  }
+  return { maxDiff, over, pixels: Math.min(...count) };
+}
+
 export async function normals(lab: Lab, slugs: readonly string[] = ['triplanar', 'biplanar']): Promise<NormalsData> {
   const rows: NormalsRow[] = [];
   let light = NaN;
@@ -59,9 +86,10 @@ export async function normals(lab: Lab, slugs: readonly string[] = ['triplanar',
           if (dot(n, g) > 0) a.hemisphere++;
           if (ax.aligned[p]) {
             const f = face(g);
-            // the planar comparison only where the face is aligned to within a colour level (probe alpha)
-            if ((ref.data[4 * p + 3] ?? 0) > 200) a.facePixels[f]!++;
-            const d = (ref.data[4 * p + 3] ?? 0) > 200 ? Math.max(...[0, 1, 2].map((j) => Math.abs((img.data[4 * p + j] ?? 0) - (ref.data[4 * p + j] ?? 0)))) : 0;
+            // the planar comparison only where the face is aligned to within a colour level: at
+            // 0.9999 the in-plane components (up to 0.014) rightly move every blended normal by 2/255
+            if (ax.exact[p]) a.facePixels[f]!++;
+            const d = ax.exact[p] ? Math.max(...[0, 1, 2].map((j) => Math.abs((img.data[4 * p + j] ?? 0) - (ref.data[4 * p + j] ?? 0)))) : 0;
             a.faceMaxDiff[f] = Math.max(a.faceMaxDiff[f]!, d);
             if (d > 1) a.faceOver[f]!++;
             // lit from the wrong side: n.L has the other sign than the fixed (RNM) normal's
@@ -82,9 +110,14 @@ export async function normals(lab: Lab, slugs: readonly string[] = ['triplanar',
         }
       }
     }
+    const band = slug === 'triplanar' ? 0 : 1;
     for (const m of NORMAL_METHODS) {
       const a = acc[m]!;
+      const six = axisFaces(lab, band, m);
       rows.push({
+        axisMaxDiff: six.maxDiff,
+        axisOver: six.over,
+        axisPixels: six.pixels,
         technique: slug,
         method: m,
         facePixels: a.facePixels,

@@ -180,6 +180,10 @@ export interface NormalsRow {
   faceMaxDiff: number[];
   /** ... and how many of them differ by more than 1/255. */
   faceOver: number[];
+  /** The same for all six directions drawn without the scene (probe normal-faces), and the pixels per face there. */
+  axisMaxDiff: number[];
+  axisOver: number[];
+  axisPixels: number;
   /** Over every textured pixel: share with a unit-length normal (|len - 1| <= 0.02 after 8-bit decoding) and share within 90 degrees of the geometric normal. */
   unitShare: number;
   hemisphereShare: number;
