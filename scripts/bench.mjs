@@ -16,7 +16,8 @@
 //     image, in Node (the transform math alone: the page adds a read-back and an upload), beside
 //     the 512x512 build (how it scales with the pixel count).
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
-// BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram picks sections.
+// BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram picks sections;
+// BENCH_DRAWS (default 7) draws per program and round in the instrument section; BENCH_PORT the server port.
 import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
@@ -43,9 +44,11 @@ function figure(name, value, baseline, unit = 'ms', baselineName = '') {
   console.log(`${name.padEnd(44)} ${f(v).padEnd(40)} vs ${baselineName.padEnd(30)} ${f(b).padEnd(36)} ratio ${ratio.toFixed(2)}`);
 }
 
-const server = await createServer({ server: { port: 5310, strictPort: true, host: '127.0.0.1' }, logLevel: 'error' });
+// BENCH_PORT: another port, where a second checkout benches at the same time
+const PORT = Number(process.env.BENCH_PORT ?? 5310);
+const server = await createServer({ server: { port: PORT, strictPort: true, host: '127.0.0.1' }, logLevel: 'error' });
 await server.listen();
-const base = 'http://127.0.0.1:5310/';
+const base = `http://127.0.0.1:${PORT}/`;
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: GPU_ARGS });
 const original = readFileSync(FILE, 'utf8');
 // the benchmark rewrites a shipped shader: put it back however the run ends
@@ -243,7 +246,9 @@ try {
     await page.evaluate(() => window.lab.ready);
     const slugs = await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
     const rounds = [];
-    for (let r = 0; r < 3; r++) rounds.push(await page.evaluate((techniques) => window.lab.measure({ techniques, reference: false, instrumented: true, draws: 15 }), slugs));
+    // BENCH_DRAWS: draws per technique and variant in each of the 3 interleaved rounds
+    const draws = Number(process.env.BENCH_DRAWS ?? 7);
+    for (let r = 0; r < 3; r++) rounds.push(await page.evaluate(({ techniques, draws }) => window.lab.measure({ techniques, reference: false, instrumented: true, draws }), { techniques: slugs, draws }));
     for (const slug of slugs) {
       const rows = rounds.map((m) => m.rows.find((x) => x.technique === slug));
       figure(`shaded program: ${slug}`, rows.map((x) => x.gpu.medianMs), rows.map((x) => x.instrumented.gpu.medianMs), 'ms', 'instrumented variant');

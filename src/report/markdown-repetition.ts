@@ -52,6 +52,29 @@ function targets(d: RepetitionData): string[] {
   return lines;
 }
 
+/** What explains the missed targets, from measurements of the same page (absent from older reports). */
+function whyLines(d: RepetitionData): string[] {
+  if (!d.why || d.why.length === 0) return [];
+  const at = (t: string) => d.why?.find((w) => w.texture === t);
+  const list = (f: (w: NonNullable<RepetitionData['why']>[number]) => string) => d.why!.map((w) => `${w.texture} ${f(w)}`).join(', ');
+  const hexDefault = (t: string) => d.rows.find((r) => r.texture === t && r.technique === 'tiling-hex' && r.blend === 'linear')?.contrast ?? NaN;
+  return [
+    'Why the histogram and contrast targets come out as they do (same view and measures):',
+    '',
+    `- **tiling-histogram is not the closest in histogram**: its inverse table is exact only for unfiltered texels. At variation = 0 (three identical copies: ` +
+      `only the tables act) it already has contrast ${list((w) => f3(w.histogramAt0.contrast))} and W1 ${list((w) => f2(w.histogramAt0.w1))} against the plain repeat; ` +
+      `magnified (distance 1, level 0) ${list((w) => `${f3(w.histogramMagnified.contrast)} / W1 ${f2(w.histogramMagnified.w1)}`)}. The hardware interpolates the ` +
+      "Gaussianised values (bilinear, trilinear, anisotropic) and the table maps the interpolated value, which is not the interpolation of the mapped colours: a " +
+      "non-linear map of a filtered value sharpens it (contrast above 1). Minified, the per-level table (the Deliot-Heitz prefilter, here the mean colour of the texels " +
+      'whose filtered Gaussian value falls on each entry) can only give a conditional mean. The blending methods with blend=variance keep unblended areas that are exact ' +
+      'copies of the filtered source, which is why they end up closer in histogram.',
+    `- **tiling-hex's contrast** at its default contrast gain (0.5: no gain, the weights as Mikkelsen's w^k times luminance) is ${list((w) => f3(hexDefault(w.texture)))}; ` +
+      `with gain ${at('stones')?.hexGain.gain ?? d.why[0]!.hexGain.gain} it is ${list((w) => f3(w.hexGain.contrast))} (W1 ${list((w) => f2(w.hexGain.w1))}): on the bricks the wide blend zones mix mortar lines of ` +
+      'three copies, and a sharper transition keeps them apart. The default stays the paper\'s; the row above is the default.',
+    '',
+  ];
+}
+
 /** Claim 8 over every method and blend: the cheapest (SwiftShader time) that breaks the phase cue and keeps the contrast. */
 export function claim8Again(d: RepetitionData, texture = 'stones'): { best?: RepetitionRow; text: string } {
   const rows = d.rows.filter((r) => r.texture === texture && r.technique !== 'tiling-repeat');
@@ -102,6 +125,7 @@ export function repetitionSection(d: RepetitionData): string[] {
     '',
     ...targets(d),
     '',
+    ...whyLines(d),
     claim8Again(d).text,
     '',
   ];

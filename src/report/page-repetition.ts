@@ -8,7 +8,7 @@ import { downsample2, featureRecurrence, gridCue, nearLattice } from './cues';
 import { luminanceHistogram, wasserstein1 } from './histogram-distance';
 import { show } from './page-common';
 import { REPEAT, VIEWS } from './types';
-import type { RepetitionData, RepetitionRow } from './repetition-types';
+import type { RepetitionData, RepetitionRow, RepetitionWhy } from './repetition-types';
 export type { RepetitionData, RepetitionRow } from './repetition-types';
 
 /** The methods and the blends each is measured with (linear is each method's default). */
@@ -25,6 +25,8 @@ export const REPETITION_TEXTURES = ['stones', 'bricks'] as const;
 export const ROTATING = ['tiling-hex'];
 /** Rotation steps of that search: every 30 degrees, each also mirrored. */
 export const ROTATIONS = 12;
+/** The contrast gain the explanation of tiling-hex's contrast tries beside the default. */
+export const HEX_GAIN = 0.8;
 
 const recurrence = (lag: number) => ({ patch: Math.max(4, Math.round(lag / 4)), cols: 8, rows: 4, threshold: 0.9 });
 
@@ -42,6 +44,7 @@ function std(lum: ArrayLike<number>): number {
 
 export async function repetition(lab: Lab, draws: number): Promise<RepetitionData> {
   const rows: RepetitionRow[] = [];
+  const why: RepetitionWhy[] = [];
   let lagPx = NaN;
   for (const texture of REPETITION_TEXTURES) {
     let rep: { std: number; hist: Float64Array } | undefined;
@@ -93,8 +96,26 @@ export async function repetition(lab: Lab, draws: number): Promise<RepetitionDat
         vsRepeat: t?.vs ?? NaN,
       });
     }
+    if (rep) {
+      const against = async (technique: string, params: Record<string, unknown>, ref: { std: number; hist: Float64Array }) => {
+        const img = await show(lab, technique, params);
+        const lum = luminance(img.data, img.width, img.height);
+        return { contrast: std(lum) / ref.std, w1: wasserstein1(luminanceHistogram(lum), ref.hist) };
+      };
+      const close = { ...base, dist: 1 };
+      const ri = await show(lab, REPEAT, close);
+      const repClose = luminance(ri.data, ri.width, ri.height);
+      const closeRef = { std: std(repClose), hist: luminanceHistogram(repClose) };
+      why.push({
+        texture,
+        histogramAt0: await against('tiling-histogram', { ...base, variation: 0 }, rep),
+        histogramMagnified: await against('tiling-histogram', { ...close, variation: 0 }, closeRef),
+        hexGain: { gain: HEX_GAIN, ...(await against('tiling-hex', { ...base, variation: 1, blend: 'linear', contrastgain: HEX_GAIN }, rep)) },
+      });
+      await show(lab, 'tiling-hex', { ...base, contrastgain: 0.5 });
+    }
   }
   // leave the page as the other sections expect it: a later lab.set carries ch0 over
   await show(lab, REPEAT, { ch0: 'stones' });
-  return { lagPx, rows };
+  return { lagPx, rows, why };
 }

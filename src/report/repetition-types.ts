@@ -20,7 +20,18 @@ export interface RepetitionRow {
   vsRepeat: number;
 }
 
+/** Per texture, what explains the targets that are missed (same view and measures as the rows). */
+export interface RepetitionWhy {
+  texture: string;
+  /** tiling-histogram at variation = 0 (three identical copies, so only the tables act) and magnified (top view at distance 1). */
+  histogramAt0: { contrast: number; w1: number };
+  histogramMagnified: { contrast: number; w1: number };
+  /** tiling-hex with a stronger contrast gain than its default (0.5 = no gain). */
+  hexGain: { gain: number; contrast: number; w1: number };
+}
+
 export interface RepetitionData {
   lagPx: number;
   rows: RepetitionRow[];
+  why?: RepetitionWhy[];
 }
