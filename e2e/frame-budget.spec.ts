@@ -55,22 +55,20 @@ test('a slow shader renders at a lower scale while dragging and refines when idl
       await page.waitForTimeout(30);
     }
   };
-  // keep dragging until the drawing buffer has shrunk (the scale adapts over a few slow frames)
-  let shrunk = false;
-  for (let i = 0; i < 40 && !shrunk; i++) {
+  // keep dragging until the render scale has dropped (it adapts over a few slow frames)
+  let during = 1;
+  for (let i = 0; i < 40 && during >= 1; i++) {
     await moveFor(500);
-    shrunk = await page.evaluate((w) => (document.getElementById('view') as HTMLCanvasElement).width < w, full.w);
+    during = await page.evaluate(() => window.lab?.frameStats().drawnScale ?? 1);
   }
-  const during = await page.evaluate(() => window.lab?.frameStats().scale ?? 1);
+  // the frame renders smaller offscreen and is scaled up: the drawing buffer itself never resizes
   const canvasWhileDragging = await page.evaluate(() => (document.getElementById('view') as HTMLCanvasElement).width);
-  // frame cadence at the reduced scale, still dragging (the scale holds while input keeps coming)
   await moveFor(1500);
   const [fast] = await Promise.all([frameInterval(page, 4), moveFor(2500)]);
   await page.mouse.up();
   console.log(`while dragging: scale ${during}, canvas ${canvasWhileDragging} px wide, ${fast.toFixed(0)} ms per frame (full: ${slow.toFixed(0)} ms)`);
-  expect(shrunk, 'the drawing buffer shrinks while dragging').toBe(true);
-  // (the scale itself may bounce back for a frame: on SwiftShader a canvas resize stalls until the GPU
-  // is done, and a driver that waits for each input event sends none meanwhile)
+  expect(during, 'the render scale drops while dragging').toBeLessThan(1);
+  expect(canvasWhileDragging, 'the drawing buffer keeps its size').toBe(full.w);
   // how much faster the frames come back is a benchmark figure (npm run bench), not asserted here
 
   // idle: back to full resolution by itself
@@ -82,6 +80,7 @@ test('a slow shader renders at a lower scale while dragging and refines when idl
   await page.mouse.down();
   await moveFor(1500);
   await page.evaluate(() => window.lab?.set({ params: { k: 9 } }));
+  expect(await page.evaluate(() => window.lab?.frameStats().drawnScale), 'the frame lab.set waited for').toBe(1);
   expect(await page.evaluate(() => window.lab?.pixels().width)).toBe(full.w);
   await page.mouse.up();
   await page.evaluate(() => window.lab?.revert('techniques/triplanar.glsl'));

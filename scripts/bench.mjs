@@ -59,16 +59,36 @@ for (const sig of ['SIGINT', 'SIGTERM']) {
   });
 }
 
-/** The assembled source of the current program, compiled, linked and drawn with bare WebGL; ms per run. */
+/**
+ * The assembled source of the current program, compiled, linked and drawn with bare WebGL; ms per
+ * run. The draw is the lab's frame: the same uniforms (lab.drawState) and the same textures with
+ * mipmaps and the page's sampler state, uploaded before the clock starts, so the baseline pays the
+ * same GPU work (with uniforms left at 0 the camera collapses and the frame costs next to nothing).
+ */
 const rawCompile = (page, runs) =>
   page.evaluate(async (runs) => {
-    const src = window.lab.source();
+    const st = window.lab.drawState();
+    const src = st.source;
+    const aniso = Number(window.lab.state().params.aniso ?? 1);
+    const images = await Promise.all(st.channels.map(async (c) => ({ unit: c.unit, img: await createImageBitmap(await (await fetch(`/textures/${c.texture}.png`)).blob(), { imageOrientation: 'flipY' }) })));
     const vs = `#version 300 es\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}`;
     const out = [];
     for (let i = 0; i < runs; i++) {
       const c = document.createElement('canvas');
       c.width = 480; c.height = 270;
       const gl = c.getContext('webgl2', { preserveDrawingBuffer: true });
+      const ext = gl.getExtension('EXT_texture_filter_anisotropic');
+      for (const { unit, img } of images) {
+        gl.activeTexture(gl.TEXTURE0 + unit);
+        gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
+        gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, img);
+        gl.generateMipmap(gl.TEXTURE_2D);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.REPEAT);
+        if (ext && aniso > 1) gl.texParameterf(gl.TEXTURE_2D, ext.TEXTURE_MAX_ANISOTROPY_EXT, aniso);
+      }
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
       const t0 = performance.now();
       const mk = (type, s) => { const sh = gl.createShader(type); gl.shaderSource(sh, s); gl.compileShader(sh); return sh; };
       const p = gl.createProgram();
@@ -76,7 +96,22 @@ const rawCompile = (page, runs) =>
       gl.attachShader(p, mk(gl.FRAGMENT_SHADER, `${src}\n// run ${i} ${Math.random()}`)); // defeat the program cache
       gl.linkProgram(p);
       gl.useProgram(p);
-      gl.uniform3f(gl.getUniformLocation(p, 'iResolution'), 480, 270, 1);
+      const n = gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS) ?? 0;
+      for (let u = 0; u < n; u++) {
+        const info = gl.getActiveUniform(p, u);
+        const name = info.name.replace(/\[0\]$/, '');
+        const loc = gl.getUniformLocation(p, info.name);
+        const m = /^iChannel(\d)$/.exec(name);
+        if (m) { gl.uniform1i(loc, Number(m[1])); continue; }
+        const v = st.uniforms[name];
+        if (v === undefined) continue;
+        const a = Array.isArray(v) ? v : [v];
+        if (info.type === gl.INT || info.type === gl.BOOL) gl.uniform1iv(loc, a.map(Math.round));
+        else if (info.type === gl.FLOAT) gl.uniform1fv(loc, a);
+        else if (info.type === gl.FLOAT_VEC2) gl.uniform2fv(loc, a);
+        else if (info.type === gl.FLOAT_VEC3) gl.uniform3fv(loc, a);
+        else if (info.type === gl.FLOAT_VEC4) gl.uniform4fv(loc, a);
+      }
       gl.bindVertexArray(gl.createVertexArray());
       gl.drawArrays(gl.TRIANGLES, 0, 3);
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));

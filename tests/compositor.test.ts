@@ -78,6 +78,7 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
           return fresh;
         },
         blitTo: (to) => void drawn.push({ program: 'blit', view: undefined, target: `${id}->${name(to)}`, uniforms: {} }),
+        blitScaled: (w, h, to, out) => void drawn.push({ program: 'blit', view: undefined, target: `${id}->${name(to)}`, scissor: [0, 0, w, h], uniforms: { to: `${out.width}x${out.height}` } }),
       };
     },
     createDiff: () => ({ draw: (...args) => void diffs.push(args) }),
@@ -110,6 +111,27 @@ describe('Compositor', () => {
     expect(drawn.map((d) => d.scissor)).toEqual([
       [0, 0, 200, 100],
       [200, 0, 0, 100],
+    ]);
+  });
+
+  it('below full resolution draws into the corner of a canvas-sized target and scales it up onto the canvas', () => {
+    const { compositor, drawn, scene } = setup({ width: 100, height: 50 });
+    scene.output = { width: 200, height: 100 };
+    compositor.draw();
+    expect(drawn.map((d) => [d.program, d.target, d.scissor, d.uniforms.to])).toEqual([
+      ['A', 'target0', undefined, undefined],
+      ['blit', 'target0->canvas', [0, 0, 100, 50], '200x100'],
+    ]);
+    // the split too, with the divider at the render size; the same target (no reallocation per scale)
+    compositor.compare = B;
+    drawn.length = 0;
+    scene.width = 60;
+    scene.height = 30;
+    compositor.draw();
+    expect(drawn.map((d) => [d.program, d.target, d.scissor])).toEqual([
+      ['A', 'target0', [0, 0, 30, 30]],
+      ['biplanar', 'target0', [30, 0, 30, 30]],
+      ['blit', 'target0->canvas', [0, 0, 60, 30]],
     ]);
   });
 

@@ -77,6 +77,8 @@ export class App {
   private afterFrame: (() => void)[] = [];
   /** Lower resolution while interacting when frames run over budget (app/frame-budget.ts). */
   readonly budget = new FrameBudget();
+  /** Render scale of the last frame drawn (1: full resolution). */
+  drawnScale = 1;
   /** rAF time of the last frame that drew, for the frame time the budget sees. */
   private lastDrawAt: number | undefined;
   /**
@@ -209,15 +211,31 @@ export class App {
 
   /** What the page shows now. */
   scene(): Scene {
+    const r = this.renderSize();
+    const scaled = r.width !== this.canvas.width || r.height !== this.canvas.height;
     return {
       tech: this.tech,
       params: this.params,
       compare: this.compositor.compare,
       time: this.clock.time,
-      width: this.canvas.width,
-      height: this.canvas.height,
+      width: r.width,
+      height: r.height,
       channelGeneration: this.channels.generation,
+      ...(scaled ? { output: { width: this.canvas.width, height: this.canvas.height } } : {}),
     };
+  }
+
+  /**
+   * The size frames render at: the drawing buffer's, scaled down by the frame budget while the user
+   * interacts. A caller waiting for a frame (lab.set, lab.edit), a measurement, a reference, a
+   * capture, size=WxH and the difference view get full resolution.
+   */
+  renderSize(): { width: number; height: number } {
+    const c = this.canvas;
+    const full = this.size !== undefined || this.afterFrame.length > 0 || this.exact > 0 || this.params.quality === 'reference' || this.params.view === 'diff';
+    const s = full ? 1 : this.budget.scale;
+    if (s >= 1) return { width: c.width, height: c.height };
+    return { width: Math.max(1, Math.round(c.width * s)), height: Math.max(1, Math.round(c.height * s)) };
   }
 
   /** Everything the frame needs to redraw; the next frame draws even with time paused. */
@@ -343,9 +361,9 @@ export class App {
     } else {
       // a caller waiting for the next frame (lab.set, lab.edit), a measurement, a reference or a
       // capture gets full resolution
-      const full = this.afterFrame.length > 0 || this.exact > 0 || this.params.quality === 'reference';
-      const budget = full ? 1 : this.budget.scale;
-      const s = (typeof this.params.res === 'number' ? this.params.res : 1) * (window.devicePixelRatio || 1) * budget;
+      // the frame budget's scale does not touch the drawing buffer (a resize stalls the GPU
+      // process): scene() draws the frame smaller and the compositor scales it up
+      const s = (typeof this.params.res === 'number' ? this.params.res : 1) * (window.devicePixelRatio || 1);
       w = Math.max(1, Math.round(c.clientWidth * s));
       h = Math.max(1, Math.round(c.clientHeight * s));
     }
@@ -382,11 +400,15 @@ export class App {
   drawCall(overrides: Record<string, unknown> = {}, run?: ProgramRun): DrawCall | undefined {
     const info = run?.info ?? this.programs.current?.info;
     if (!info) return undefined;
+    const r = this.renderSize();
+    const m = this.frameMouse ?? this.mouse.peek(); // outside a frame (probes, lab calls): leave the click for it
+    // iMouse in the pixels the frame renders at (drawing-buffer pixels scaled like iResolution)
+    const k = r.width / Math.max(1, this.canvas.width);
     const inputs: DrawInputs = {
-      width: this.canvas.width,
-      height: this.canvas.height,
+      width: r.width,
+      height: r.height,
       clock: this.clock,
-      mouse: this.frameMouse ?? this.mouse.peek(), // outside a frame (probes, lab calls): leave the click for it
+      mouse: k === 1 ? m : [m[0] * k, m[1] * k, m[2] * k, m[3] * k],
       date: new Date(),
       channels: this.channels,
       sampler: (filter, aniso) => this.samplers.get(filter as Filter, aniso),
@@ -411,7 +433,7 @@ export class App {
     try {
       this.clock.tick(now);
       this.budget.budgetMs = typeof this.params.budget === 'number' ? this.params.budget : this.budget.budgetMs;
-      if (this.budget.scale < 1 && !this.budget.interacting(now)) this.budget.frameDone(0, now); // idle: refine
+      if (this.budget.scale < 1 && !this.budget.interacting(now) && this.budget.frameDone(0, now)) this.dirty = true; // idle: refine
       this.resize();
       this.safeMode.poll();
       if (this.lost || contextLost(this.gl)) return;
@@ -433,6 +455,7 @@ export class App {
       this.safeMode.beforeDraw();
       const d0 = performance.now();
       this.frameMouse = this.mouse.uniform();
+      this.drawnScale = this.renderSize().width / Math.max(1, this.canvas.width);
       const complete = this.compositor.draw();
       drawMs = performance.now() - d0;
       this.safeMode.afterDraw();

@@ -26,6 +26,8 @@ export interface Target {
   /** (Re)allocate; true when the contents were reset. */
   ensure(width: number, height: number): boolean;
   blitTo(target: Framebuffer): void;
+  /** Scale its lower-left width x height region up onto the whole of a to.width x to.height target. */
+  blitScaled(width: number, height: number, target: Framebuffer, to: { width: number; height: number }): void;
 }
 
 /** What the compositor draws with: the GL side is handed in, so the decisions can be tested alone. */
@@ -49,6 +51,12 @@ export interface CompositorScene {
   height: number;
   /** Changes whenever a channel's texture can have changed (restarts the reference). */
   channelGeneration: number;
+  /**
+   * Set while the frame budget renders below full resolution: the canvas's size. The frame is then
+   * drawn at width x height into the corner of an offscreen target as large as the canvas (so a
+   * changing scale reallocates nothing) and scaled up onto the canvas.
+   */
+  output?: { width: number; height: number };
 }
 
 /** The compositor's pins in Programs: B or the reference, whichever the frame draws. */
@@ -67,6 +75,7 @@ export class Compositor {
   private b: Target | undefined;
   private ref: Target | undefined;
   private diff: ReturnType<CompositorDeps['createDiff']> | undefined;
+  private low: Target | undefined;
   private refKey = '';
   private refRow = 0;
 
@@ -106,9 +115,20 @@ export class Compositor {
     // A: in the difference view its shaded image, else the current state as it is
     const call = drawCall({}, diff && b ? { info, tech: scene.tech, params: { ...params, view: 'shaded' } } : undefined);
     if (!call) return true;
-    if (!b) {
-      drawer.draw(call);
+    // below full resolution: into the corner of the offscreen target, scaled up at the end
+    const out = scene.output && !(diff && b) ? scene.output : undefined;
+    if (out) {
+      this.low ??= this.deps.createTarget();
+      this.low.ensure(out.width, out.height);
+    }
+    const target = out && this.low ? this.low.framebuffer : null;
+    const done = (): boolean => {
+      if (out) this.low?.blitScaled(w, h, null, out);
       return true;
+    };
+    if (!b) {
+      drawer.draw(call, target);
+      return done();
     }
     const callB = drawCall({}, b);
     if (!callB) return true;
@@ -124,9 +144,9 @@ export class Compositor {
       return true;
     }
     const x = Math.round(Math.min(1, Math.max(0, this.split)) * w);
-    drawer.draw(call, null, [0, 0, x, h]);
-    drawer.draw(callB, null, [x, 0, w - x, h]);
-    return true;
+    drawer.draw(call, target, [0, 0, x, h]);
+    drawer.draw(callB, target, [x, 0, w - x, h]);
+    return done();
   }
 
   /** Keep `info` (B, the reference) from eviction while it is drawn; a new set only when it changes. */

@@ -42,6 +42,16 @@ export class RenderTarget {
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
   }
 
+  /** Scale its lower-left width x height region up onto the whole of a to.width x to.height target (linear). */
+  blitScaled(width: number, height: number, target: WebGLFramebuffer | null, to: { width: number; height: number }): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.framebuffer);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, target);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, to.width, to.height, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+  }
+
   /** The target's pixels, rows bottom-up as GL stores them. */
   read(): Uint8Array {
     const gl = this.gl;
