@@ -18,6 +18,7 @@ import { Clock } from './clock';
 import { Compositor, type CompositorScene } from './compositor';
 import { type DrawInputs, drawCallFor } from './draw-call';
 import { FrameBudget } from './frame-budget';
+import { FramePacer } from './frame-pacing';
 import { Mouse, type OrbitDelta } from './mouse';
 import type { ProgramRun } from './program-run';
 import { type ProgramEvent, Programs } from './programs';
@@ -77,6 +78,8 @@ export class App {
   private afterFrame: (() => void)[] = [];
   /** Lower resolution while interacting when frames run over budget (app/frame-budget.ts). */
   readonly budget = new FrameBudget();
+  /** At most one frame in flight on the GPU (app/frame-pacing.ts). */
+  readonly pacer: FramePacer;
   /** Render scale of the last frame drawn (1: full resolution). */
   drawnScale = 1;
   /** rAF time of the last frame that drew, for the frame time the budget sees. */
@@ -106,6 +109,7 @@ export class App {
     this._compositor = this.newCompositor();
     this.samplers = new SamplerCache(gl);
     this.mouse = new Mouse(canvas, (d) => this.orbit(d));
+    this.pacer = new FramePacer(() => createFence(gl));
     this.safeMode = new SafeMode(
       {
         workspace: this.workspace,
@@ -150,6 +154,7 @@ export class App {
   /** webglcontextlost: draw nothing until restoreGpu(). */
   markLost(): void {
     this._lost = true;
+    this.pacer.clear();
   }
 
   clearWarnings(): void {
@@ -180,6 +185,7 @@ export class App {
     this._compositor = this.newCompositor();
     this.compositor.compare = compare;
     this.compositor.split = split;
+    this.pacer.clear();
     this._lost = false;
     this.rebuild();
   }
@@ -452,12 +458,15 @@ export class App {
         this.settleFrame(true);
         return;
       }
+      // the GPU is still on the last frame: queue nothing behind it (the frame comes next turn)
+      if (!this.pacer.ready(now)) return;
       this.safeMode.beforeDraw();
       const d0 = performance.now();
       this.frameMouse = this.mouse.uniform();
       this.drawnScale = this.renderSize().width / Math.max(1, this.canvas.width);
       const complete = this.compositor.draw();
       drawMs = performance.now() - d0;
+      this.pacer.drawn(now);
       this.safeMode.afterDraw();
       const waiting = this.channels.pending(); // after drawing, which starts any new loads
       this.dirty = !complete; // a progressive reference keeps drawing until it is complete
