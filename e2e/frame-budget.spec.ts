@@ -37,9 +37,14 @@ test('a slow shader renders at a lower scale while dragging and refines when idl
   await page.evaluate((text) => window.lab?.edit('techniques/triplanar.glsl', text), heavy());
   expect(await page.evaluate(() => window.lab?.errors())).toEqual([]);
   const full = await page.evaluate(() => ({ w: window.lab?.pixels().width ?? 0, h: window.lab?.pixels().height ?? 0 }));
-  const slow = await frameInterval(page, 4);
-  console.log(`heavy triplanar at full resolution ${full.w}x${full.h}: ${slow.toFixed(0)} ms per frame`);
+  // idle: each whole frame is drawn in strips over several animation frames, so the page keeps
+  // answering between them
+  await expect.poll(() => page.evaluate(() => window.lab?.frameStats().strips ?? 1), { timeout: 60_000 }).toBeGreaterThan(1);
+  const slow = await page.evaluate(() => window.lab?.frameStats().frameMs ?? 0);
+  const idle = await frameInterval(page, 8);
+  console.log(`heavy triplanar at full resolution ${full.w}x${full.h}: ${slow.toFixed(0)} ms per whole frame, drawn in strips: ${idle.toFixed(0)} ms per animation frame`);
   expect(slow, 'the test shader must be slower than the 33 ms budget to test anything').toBeGreaterThan(66);
+  expect(idle, 'idle, the page answers between strips, not once per whole frame').toBeLessThan(slow / 2);
 
   // drag the camera for a while: the scale drops until frames fit the budget
   const box = await page.locator('#view').boundingBox();

@@ -135,6 +135,31 @@ describe('Compositor', () => {
     ]);
   });
 
+  it('idle and slow: draws the frame in strips offscreen with one draw call, and shows it when whole', () => {
+    const { compositor, drawn, scene } = setup({ width: 200, height: 100 });
+    scene.strips = 3;
+    expect(compositor.draw()).toBe(false);
+    scene.time = 2; // time moves on between strips: the frame keeps the uniforms of its first strip
+    expect(compositor.draw()).toBe(false);
+    expect(compositor.draw()).toBe(true);
+    expect(drawn.map((d) => [d.program, d.target, d.scissor])).toEqual([
+      ['A', 'target0', [0, 66, 200, 34]],
+      ['A', 'target0', [0, 32, 200, 34]],
+      ['A', 'target0', [0, 0, 200, 32]],
+      ['blit', 'target0->canvas', undefined],
+    ]);
+    expect(new Set(drawn.slice(0, 3).map((d) => d.uniforms)).size).toBe(1);
+    // a parameter change starts the frame again from the top
+    drawn.length = 0;
+    compositor.draw();
+    scene.params = { ...scene.params, k: 9 };
+    compositor.draw();
+    expect(drawn.map((d) => d.scissor)).toEqual([
+      [0, 66, 200, 34],
+      [0, 66, 200, 34],
+    ]);
+  });
+
   it('in the difference view draws both shaded images offscreen and the heatmap pass onto the canvas', () => {
     const { compositor, drawn, diffs } = setup({ params: { view: 'diff', gain: 16 } });
     compositor.compare = B;

@@ -41,4 +41,15 @@ describe('FrameBudget', () => {
     expect(b.scale).toBe(1);
     expect(b.interacting(2)).toBe(false);
   });
+
+  it('the first input of a burst starts at the scale the last frame time asks for', () => {
+    const b = new FrameBudget(33);
+    b.frameDone(528, 1000); // idle: full resolution, but 16x over budget
+    expect(b.scale).toBe(1);
+    b.interact(1100);
+    expect(b.scale).toBe(0.25);
+    b.frameDone(30, 1120);
+    b.interact(1130); // within the burst: the scale follows the frames, not the old frame time
+    expect(b.scale).toBe(0.25);
+  });
 });

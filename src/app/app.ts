@@ -80,6 +80,10 @@ export class App {
   readonly budget = new FrameBudget();
   /** At most one frame in flight on the GPU (app/frame-pacing.ts). */
   readonly pacer: FramePacer;
+  /** What a whole frame at full resolution costs (ms), for drawing it in strips when idle. */
+  private wholeFrameMs = 0;
+  /** Strips of the frame drawn last (1: drawn whole). */
+  drawnStrips = 1;
   /** Render scale of the last frame drawn (1: full resolution). */
   drawnScale = 1;
   /** rAF time of the last frame that drew, for the frame time the budget sees. */
@@ -228,7 +232,18 @@ export class App {
       height: r.height,
       channelGeneration: this.channels.generation,
       ...(scaled ? { output: { width: this.canvas.width, height: this.canvas.height } } : {}),
+      ...(scaled ? {} : { strips: this.stripCount() }),
     };
+  }
+
+  /**
+   * Idle, with frames that cost more than twice the budget: draw each in strips of about one budget,
+   * so an input waits for one strip. Never for a caller waiting for a frame or anything exact.
+   */
+  private stripCount(): number {
+    const b = this.budget.budgetMs;
+    if (b <= 0 || this.afterFrame.length > 0 || this.exact > 0 || this.budget.interacting(performance.now())) return 1;
+    return this.wholeFrameMs > 2 * b ? Math.min(16, Math.ceil(this.wholeFrameMs / b)) : 1;
   }
 
   /**
@@ -463,7 +478,9 @@ export class App {
       this.safeMode.beforeDraw();
       const d0 = performance.now();
       this.frameMouse = this.mouse.uniform();
-      this.drawnScale = this.renderSize().width / Math.max(1, this.canvas.width);
+      const scene = this.scene();
+      this.drawnScale = scene.width / Math.max(1, this.canvas.width);
+      const strips = scene.strips ?? 1;
       const complete = this.compositor.draw();
       drawMs = performance.now() - d0;
       this.pacer.drawn(now);
@@ -471,7 +488,13 @@ export class App {
       const waiting = this.channels.pending(); // after drawing, which starts any new loads
       this.dirty = !complete; // a progressive reference keeps drawing until it is complete
       // the interval since the last drawn frame is what the user waits (the GPU's time included)
-      if (this.lastDrawAt !== undefined && this.budget.frameDone(now - this.lastDrawAt, now)) this.dirty = true;
+      if (this.lastDrawAt !== undefined) {
+        const interval = now - this.lastDrawAt;
+        // a whole frame's cost: the interval, or a strip's times the strips (at full resolution only)
+        if (this.drawnScale === 1 && this.drawnStrips === strips) this.wholeFrameMs = interval * strips;
+        if (this.budget.frameDone(strips > 1 ? this.wholeFrameMs : interval, now)) this.dirty = true;
+      }
+      this.drawnStrips = strips;
       this.lastDrawAt = now;
       const sig = JSON.stringify(this.compositor.errors);
       if (sig !== this.compositorErrors) {

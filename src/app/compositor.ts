@@ -57,6 +57,12 @@ export interface CompositorScene {
    * changing scale reallocates nothing) and scaled up onto the canvas.
    */
   output?: { width: number; height: number };
+  /**
+   * Set while the page is idle but a whole frame costs several frame budgets: draw it in this many
+   * strips, one per call, offscreen (one set of uniforms for all of them), and show it when whole;
+   * the canvas keeps the last whole image meanwhile, and an input waits for one strip, not a frame.
+   */
+  strips?: number;
 }
 
 /** The compositor's pins in Programs: B or the reference, whichever the frame draws. */
@@ -76,6 +82,9 @@ export class Compositor {
   private ref: Target | undefined;
   private diff: ReturnType<CompositorDeps['createDiff']> | undefined;
   private low: Target | undefined;
+  private whole: Target | undefined;
+  /** The frame being drawn in strips: its draw call, what it shows, and the row the next strip ends at. */
+  private strip: { call: DrawCall; key: string; row: number } | undefined;
   private refKey = '';
   private refRow = 0;
 
@@ -127,9 +136,12 @@ export class Compositor {
       return true;
     };
     if (!b) {
+      if (!out && (scene.strips ?? 1) > 1) return this.drawStrip(call, scene);
+      this.strip = undefined;
       drawer.draw(call, target);
       return done();
     }
+    this.strip = undefined;
     const callB = drawCall({}, b);
     if (!callB) return true;
     if (diff) {
@@ -147,6 +159,25 @@ export class Compositor {
     drawer.draw(call, target, [0, 0, x, h]);
     drawer.draw(callB, target, [x, 0, w - x, h]);
     return done();
+  }
+
+  /** The next strip of a frame drawn in strips (top to bottom); true when the frame is whole and shown. */
+  private drawStrip(call: DrawCall, scene: CompositorScene): boolean {
+    const { width: w, height: h } = scene;
+    this.whole ??= this.deps.createTarget();
+    const fresh = this.whole.ensure(w, h);
+    // a new program, parameter set or size starts a new frame (time alone does not: it is the
+    // frame's own, taken when its first strip was drawn)
+    const key = JSON.stringify([scene.tech.slug, scene.params, scene.channelGeneration, w, h]);
+    if (fresh || !this.strip || this.strip.key !== key || this.strip.call.info !== call.info) this.strip = { call, key, row: h };
+    const rows = Math.ceil(h / Math.max(1, scene.strips ?? 1));
+    const y = Math.max(0, this.strip.row - rows);
+    this.deps.drawer.draw(this.strip.call, this.whole.framebuffer, [0, y, w, this.strip.row - y]);
+    this.strip.row = y;
+    if (y > 0) return false;
+    this.whole.blitTo(null);
+    this.strip = undefined;
+    return true;
   }
 
   /** Keep `info` (B, the reference) from eviction while it is drawn; a new set only when it changes. */

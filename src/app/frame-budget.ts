@@ -20,8 +20,14 @@ export class FrameBudget {
   /** `budgetMs`: the frame time to stay under while interacting; 0 turns the budget off. */
   constructor(public budgetMs = 33) {}
 
-  /** An input event at time `now` (ms). */
+  /**
+   * An input event at time `now` (ms). The first of a burst starts at the scale the last frame time
+   * asks for, so the frame that answers it is already within the budget.
+   */
   interact(now: number): void {
+    if (!this.interacting(now) && this.budgetMs > 0 && this.lastFrameMs > this.budgetMs) {
+      this.scale = Math.round(Math.max(MIN_SCALE, Math.sqrt(this.budgetMs / this.lastFrameMs)) * 100) / 100;
+    }
     this.lastInput = now;
   }
 

@@ -94,8 +94,12 @@ export interface Lab {
   source(): string;
   /** The app's JS time per frame outside the draw call, over the last frames (ms). */
   /** App JS per frame outside the draw, and the frame budget's current render scale (1 = full). */
-  /** `drawnScale`: the render scale of the last frame drawn (`scale` is the one the next frame gets). */
-  frameStats(): { frames: number; medianMs: number; p95Ms: number; scale: number; drawnScale: number; frameMs: number };
+  /**
+   * `drawnScale`: the render scale of the last frame drawn (`scale` is the one the next frame gets);
+   * `strips`: how many animation frames the last whole frame was drawn over (idle, slow frames);
+   * `frameMs`: what a whole frame costs.
+   */
+  frameStats(): { frames: number; medianMs: number; p95Ms: number; scale: number; drawnScale: number; strips: number; frameMs: number };
   /**
    * Beside renderer(): how this context compiles (KHR_parallel_shader_compile: in the background,
    * the previous program drawing meanwhile; without it, in place) and whether a compile is running.
@@ -243,7 +247,7 @@ export function createLab(app: App, renderer: string): Lab {
     frameStats() {
       const xs = [...app.cpuMs].sort((a, b) => a - b);
       const at = (q: number): number => xs[Math.min(xs.length - 1, Math.floor(q * xs.length))] ?? 0;
-      return { frames: xs.length, medianMs: at(0.5), p95Ms: at(0.95), scale: app.budget.scale, drawnScale: app.drawnScale, frameMs: app.budget.lastFrameMs };
+      return { frames: xs.length, medianMs: at(0.5), p95Ms: at(0.95), scale: app.budget.scale, drawnScale: app.drawnScale, strips: app.drawnStrips, frameMs: app.budget.lastFrameMs };
     },
     screenshot: (opts: ShotOptions) => app.atFullResolution(() => screenshot(app, opts)),
     record: (opts: RecordOptions) => app.atFullResolution(() => record(app, opts)),
