@@ -1,22 +1,27 @@
 // The A/B split's overlay: a label per side and a divider the user drags. Dragging only moves the
-// scissor line (app.setSplit): nothing recompiles.
+// scissor line (app.setSplit): nothing recompiles. The labels live in their own row of the overlay
+// column (#ab-labels), so they take their turn with the status line, warnings and tables instead of
+// covering them; inside that row each label sits on its side of the divider.
 import type { App } from '../app/app';
+import { labelSpans } from './ab-label-spans';
 
 export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElement, app: App): () => void {
+  const row = document.getElementById('ab-labels') ?? viewport;
   const labelA = document.createElement('div');
   labelA.className = 'ab-label a';
   const labelB = document.createElement('div');
   labelB.className = 'ab-label b';
+  row.append(labelA, labelB);
   const divider = document.createElement('div');
   divider.className = 'ab-divider';
   divider.title = 'drag to move the divider';
-  viewport.append(labelA, labelB, divider);
+  viewport.append(divider);
 
   const update = (): void => {
     const b = app.compositor.compare;
     const on = b !== undefined && app.params.quality !== 'reference';
     const diff = on && app.params.view === 'diff';
-    labelA.hidden = labelB.hidden = !on;
+    row.hidden = !on;
     divider.hidden = !on || diff;
     if (!on || !b) return;
     const r = canvas.getBoundingClientRect();
@@ -24,13 +29,10 @@ export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElem
     const x = r.left - v.left + app.compositor.split * r.width;
     labelA.textContent = diff ? `|A − B| × ${String(app.params.gain)}   A: ${app.tech.title}   B: ${b.title}` : `A: ${app.tech.title}`;
     labelB.textContent = `B: ${b.title}`;
-    labelB.hidden = diff;
-    labelA.style.left = `${r.left - v.left + 8}px`;
-    labelA.style.top = labelB.style.top = `${r.top - v.top + r.height - 28}px`;
-    labelB.style.left = `${x + 8}px`;
-    // each label stays on its own side of the divider
-    labelA.style.maxWidth = diff ? `${r.width - 16}px` : `${Math.max(40, app.compositor.split * r.width - 16)}px`;
-    labelB.style.maxWidth = `${Math.max(40, (1 - app.compositor.split) * r.width - 16)}px`;
+    const box = row.getBoundingClientRect();
+    const s = labelSpans({ rowLeft: box.left, rowWidth: box.width, canvasLeft: r.left, canvasWidth: r.width, split: diff ? 1 : app.compositor.split });
+    place(labelA, s.a);
+    place(labelB, diff ? undefined : s.b);
     divider.style.left = `${x - 3}px`;
     divider.style.top = `${r.top - v.top}px`;
     divider.style.height = `${r.height}px`;
@@ -46,7 +48,18 @@ export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElem
     app.setSplit(Math.min(1, Math.max(0, (e.clientX - r.left) / r.width))); // its state event moves the overlay
   });
   divider.addEventListener('pointerup', (e) => divider.releasePointerCapture(e.pointerId));
+  // the canvas and the label row move with the window, the editor and the panel opening or closing
+  const watch = new ResizeObserver(update);
+  watch.observe(canvas);
+  if (row !== viewport) watch.observe(row);
   window.addEventListener('resize', update);
   update();
   return update;
+}
+
+function place(el: HTMLElement, span: { left: number; width: number } | undefined): void {
+  el.hidden = !span;
+  if (!span) return;
+  el.style.left = `${span.left}px`;
+  el.style.maxWidth = `${span.width}px`;
 }
