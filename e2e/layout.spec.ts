@@ -1,7 +1,7 @@
 // Layout: the canvas keeps its aspect at the largest size its column allows and is the largest
 // thing on the page, from a 1920x1080 desktop to a 390x844 phone (there: first, full width); the
-// overlays (status line, warnings, legend, error list, measure table, toast) never cover each other
-// and stay inside the canvas column.
+// overlays (status line, A/B labels, warnings, legend, error list, measure table, toast) never cover
+// each other and stay inside the canvas column, at every size and after resizing between them.
 import type { Browser, Page } from '@playwright/test';
 import { expect, expectRendered, test, waitForLab } from './fixtures';
 
@@ -82,42 +82,80 @@ test('aspect=4:3, 1:1 and fill shape the canvas as chosen; size=WxH keeps 1:1 pi
   expect(consoleErrors).toEqual([]);
 });
 
-for (const [w, h] of [[1200, 800], [390, 844]] as const) {
-  test(`at ${w}x${h} a warning, a compile error, the measure table, a legend and a toast never overlap and stay in the canvas column`, async ({ browser, consoleErrors }) => {
-    test.setTimeout(240_000);
-    const { page, close } = await open(browser, w, h, 'technique=triplanar&t=2&view=mip&samples=1&nonsense=1');
-    await expect(page.locator('#warnings')).toBeVisible();
-    await expect(page.locator('#legend')).toBeVisible();
-    if (w < 600) await page.locator('#panel .lil-title').first().click(); // the panel starts folded on a phone
-    await page.locator('#panel').getByRole('button', { name: 'Measure', exact: true }).click();
-    await expect(page.locator('#measure table')).toBeVisible({ timeout: 200_000 });
-    // then a compile error (measuring refuses to run with one; its table stays)
-    await page.evaluate(() => window.lab?.edit('techniques/triplanar.glsl', 'void mainImage(out vec4 c, in vec2 p) { c = vec4(undefinedThing); }'));
-    await expect(page.locator('#errors')).toBeVisible();
+/** Boxes of several elements read in one go (the toast is gone after a few seconds). */
+const boxesOf = (page: Page, sels: readonly string[]): Promise<(Box | null)[]> =>
+  page.evaluate((ss) => ss.map((s) => {
+    const el = document.querySelector(s);
+    if (!el || (el as HTMLElement).hidden || el.closest('[hidden]')) return null;
+    const r = el.getBoundingClientRect();
+    return r.width * r.height > 0 ? { x: r.x, y: r.y, width: r.width, height: r.height } : null;
+  }), sels);
+
+const intersect = (a: Box, b: Box): boolean => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+
+/** Two animation frames: the resize, the layout and the observers that follow it have all run. */
+const settle = (page: Page) => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+
+const OVERLAYS = ['#hud', '#ab-labels .ab-label.a', '#ab-labels .ab-label.b', '#warnings', '#legend', '#errors', '#measure', '#toast'] as const;
+
+// Measured once on the phone (its small canvas measures in seconds on SwiftShader), then the same
+// page is resized to each window: the overlays must reflow, not only start out right.
+test('at 390x844, 1920x1080, 1400x860, 1200x800 and 800x600 the status line, the A/B labels, a warning, a legend, a compile error, the measure table and a toast never overlap and stay in the canvas column', async ({ browser, consoleErrors }) => {
+  test.setTimeout(300_000);
+  const { page, close } = await open(browser, 390, 844, 'technique=triplanar&t=2&view=mip&samples=1&nonsense=1');
+  await expect(page.locator('#warnings')).toBeVisible();
+  await expect(page.locator('#legend')).toBeVisible();
+  await page.locator('#panel .lil-title').first().click(); // the panel starts folded on a phone
+  await page.locator('#panel').getByRole('button', { name: 'Measure', exact: true }).click();
+  await expect(page.locator('#measure table')).toBeVisible({ timeout: 200_000 });
+  // then a compile error (measuring refuses to run with one; its table stays) and a comparison
+  await page.evaluate(() => window.lab?.edit('techniques/triplanar.glsl', 'void mainImage(out vec4 c, in vec2 p) { c = vec4(undefinedThing); }'));
+  await expect(page.locator('#errors')).toBeVisible();
+  await page.evaluate(() => window.lab?.set({ compare: 'biplanar', split: 0.35 }));
+  const order = [WINDOWS[4], ...WINDOWS.slice(0, 4)];
+  for (const [w, h] of order) {
+    const at = `${w}x${h}`;
+    await page.setViewportSize({ width: w, height: h });
+    await page.waitForFunction((width) => window.innerWidth === width, w);
+    // the editor as a fresh page at this size has it: open from 1200 px up
+    if ((await page.locator('#editor').isHidden()) === w >= 1200) await page.locator('#panel').getByRole('button', { name: 'show / hide code editor', exact: true }).click();
+    await settle(page);
     await page.locator('#panel').getByRole('button', { name: 'copy share link', exact: true }).click();
     await expect(page.locator('#toast')).toBeVisible();
-    const sels = ['#hud', '#warnings', '#legend', '#errors', '#measure', '#toast'];
-    const boxes = await Promise.all(sels.map((s) => boxOf(page, s)));
-    const column = await boxOf(page, '#viewport');
-    if (!column) throw new Error('no canvas column');
+    const [column, canvas, divider, ...boxes] = await boxesOf(page, ['#viewport', '#view', '.ab-divider', ...OVERLAYS]);
+    if (!column || !canvas || !divider) throw new Error(`${at}: no canvas column, canvas or divider`);
+    if (w >= 600) expect(column.x + column.width, `${at}: the canvas column is inside the window`).toBeLessThanOrEqual(w + 0.5);
     for (const [i, b] of boxes.entries()) {
-      expect(b, `${sels[i]} shown`).not.toBeNull();
+      const name = `${at} ${OVERLAYS[i] ?? ''}`;
+      expect(b, `${name} shown`).not.toBeNull();
       if (!b) continue;
-      expect(b.x, `${sels[i]} left`).toBeGreaterThanOrEqual(column.x - 0.5);
-      expect(b.y, `${sels[i]} top`).toBeGreaterThanOrEqual(column.y - 0.5);
-      expect(b.x + b.width, `${sels[i]} right`).toBeLessThanOrEqual(column.x + column.width + 0.5);
-      expect(b.y + b.height, `${sels[i]} bottom`).toBeLessThanOrEqual(column.y + column.height + 0.5);
+      expect(b.x, `${name} left`).toBeGreaterThanOrEqual(column.x - 0.5);
+      expect(b.y, `${name} top`).toBeGreaterThanOrEqual(column.y - 0.5);
+      expect(b.x + b.width, `${name} right`).toBeLessThanOrEqual(column.x + column.width + 0.5);
+      expect(b.y + b.height, `${name} bottom`).toBeLessThanOrEqual(column.y + column.height + 0.5);
       for (let j = 0; j < i; j++) {
         const o = boxes[j];
-        if (!o) continue;
-        const overlap = b.x < o.x + o.width && o.x < b.x + b.width && b.y < o.y + o.height && o.y < b.y + b.height;
-        expect(overlap, `${sels[i]} ${JSON.stringify(b)} overlaps ${sels[j]} ${JSON.stringify(o)}`).toBe(false);
+        if (o) expect(intersect(b, o), `${name} ${JSON.stringify(b)} overlaps ${OVERLAYS[j] ?? ''} ${JSON.stringify(o)}`).toBe(false);
       }
+    }
+    // each label names its own side: A left of the divider, B right of it, both over the picture's width
+    const [a, b] = [boxes[1], boxes[2]];
+    const line = divider.x + divider.width / 2;
+    expect(Math.abs(line - (canvas.x + 0.35 * canvas.width)), `${at}: divider at the split`).toBeLessThanOrEqual(1.5);
+    if (a && b) {
+      expect(a.x + a.width, `${at}: A left of the divider`).toBeLessThanOrEqual(line);
+      expect(b.x, `${at}: B right of the divider`).toBeGreaterThanOrEqual(line);
+      expect(a.x, `${at}: A over the picture`).toBeGreaterThanOrEqual(canvas.x - 0.5);
+      expect(b.x + b.width, `${at}: B over the picture`).toBeLessThanOrEqual(canvas.x + canvas.width + 0.5);
     }
     // the table keeps every column reachable: it scrolls inside its box instead of running out
     const t = await page.locator('#measure').evaluate((el) => ({ sw: el.scrollWidth, cw: el.clientWidth, overflow: getComputedStyle(el).overflowX }));
-    if (t.sw > t.cw) expect(t.overflow).toBe('auto');
-    await close();
-    expect(consoleErrors).toEqual([]);
-  });
-}
+    if (t.sw > t.cw) expect(t.overflow, `${at}: the wide table scrolls`).toBe('auto');
+  }
+  // the last good program kept drawing the whole time; fixed, the error list goes
+  await page.evaluate(() => window.lab?.revert('techniques/triplanar.glsl'));
+  await expect(page.locator('#errors')).toBeHidden();
+  await expectRendered(page);
+  await close();
+  expect(consoleErrors).toEqual([]);
+});
