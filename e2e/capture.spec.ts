@@ -2,16 +2,13 @@
 // the canvas's own pixels), the view link inside the PNG (drop it on a fresh page and the view comes
 // back; a hostile link is refused), and offline recording (WebM that ffprobe counts frame by frame,
 // a zip of PNGs whose frame i is the lab at t0 + i/fps, cancel that leaves nothing behind).
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import type { Page } from '@playwright/test';
 import { unzipSync } from 'fflate';
 import { PNG } from 'pngjs';
 import { encodePng } from '../src/capture/png';
 import { VIEW_KEY } from '../src/capture/view-link';
 import { expect, expectRendered, openLab, test, waitForLab } from './fixtures';
+import { probeWebm } from './video-probe';
 
 declare global {
   interface Window {
@@ -123,25 +120,21 @@ test('a saved PNG dropped on a fresh page reopens its technique, parameters and 
   expect(consoleErrors).toEqual([]);
 });
 
-test('lab.record: a 2 s, 30 fps, 320x180 WebM has exactly 60 frames of that size (ffprobe)', async ({ page, consoleErrors }) => {
+test('lab.record: a 2 s, 30 fps, 320x180 WebM has exactly 60 frames of that size at i/30 s (ffprobe), encoded by WebCodecs', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
   await openLab(page, 'technique=triplanar&t=1&size=320x180&gui=0');
   await installB64(page);
-  const b64 = await page.evaluate(async () => window.b64?.(await (window.lab?.record({ fps: 30, seconds: 2, width: 320, height: 180, format: 'webm' }) ?? Promise.reject(new Error('no lab')))));
-  const dir = mkdtempSync(join(tmpdir(), 'lab-webm-'));
-  try {
-    const file = join(dir, 'clip.webm');
-    writeFileSync(file, Buffer.from(b64 ?? '', 'base64'));
-    const out = JSON.parse(execFileSync('ffprobe', ['-v', 'error', '-count_frames', '-select_streams', 'v:0', '-show_entries', 'stream=codec_name,width,height,nb_read_frames', '-of', 'json', file], { encoding: 'utf8' })) as {
-      streams: { codec_name: string; width: number; height: number; nb_read_frames: string }[];
-    };
-    const s = out.streams[0];
-    expect(s?.codec_name).toMatch(/^vp[89]$/);
-    expect([s?.width, s?.height]).toEqual([320, 180]);
-    expect(Number(s?.nb_read_frames)).toBe(60);
-  } finally {
-    rmSync(dir, { recursive: true, force: true });
-  }
+  const { b64, encoder } = await page.evaluate(async () => {
+    let said = '';
+    const blob = await (window.lab?.record({ fps: 30, seconds: 2, width: 320, height: 180, format: 'webm', onEncoder: (e) => (said = e) }) ?? Promise.reject(new Error('no lab')));
+    return { b64: (await window.b64?.(blob)) ?? '', encoder: said };
+  });
+  expect(encoder).toMatch(/^VP[89] through WebCodecs/);
+  const v = probeWebm(b64);
+  expect(v.codec).toMatch(/^vp[89]$/);
+  expect([v.width, v.height]).toEqual([320, 180]);
+  expect(v.frames).toBe(60);
+  expect(v.pts.filter((t, i) => Math.abs(t - i / 30) > 0.0005 + 1e-9), 'frames off i/30 s by more than WebM’s millisecond rounding').toEqual([]);
   await expectRendered(page);
   expect(consoleErrors).toEqual([]);
 });
@@ -188,6 +181,7 @@ test('cancelling a recording leaves no download, and the page keeps working', as
   const box = page.locator('#capture');
   await expect(box).toBeVisible();
   await expect(box).toContainText('animate');
+  await expect(box.locator('.encoder')).toContainText(/encoder: VP[89] through WebCodecs/);
   await expect(box.locator('.count')).toContainText(/^[1-9]\d* \/ 300/);
   await box.locator('button', { hasText: 'cancel' }).click();
   await expect(box).toBeHidden();

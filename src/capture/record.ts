@@ -1,7 +1,7 @@
 // lab.record / "record": offline rendering of fps x seconds frames, time advancing exactly 1/fps
 // per frame however long a frame takes to draw (not a screen capture), into a zip of PNGs or a WebM
 // video. WebM goes through WebCodecs (VP9 or VP8) and mediabunny's muxer; without WebCodecs a
-// MediaRecorder on a 2D canvas is the fallback, and then frame timing is wall-clock (said below).
+// MediaRecorder on a 2D canvas is the fallback (media-recorder-sink.ts), re-timed afterwards.
 import { Zip, ZipPassThrough } from 'fflate';
 import type { App } from '../app/app';
 import { drawableLimit } from '../gl/context';
@@ -9,6 +9,7 @@ import { encodePng } from './png';
 import { RegionRenderer } from './render-region';
 import { aborted, breathe, viewTexts } from './screenshot';
 import { DEFAULT_TILE, checkWalk, walkTiles } from './tiles';
+import { mediaRecorderSink } from './media-recorder-sink';
 
 export type RecordFormat = 'png-zip' | 'webm';
 
@@ -23,6 +24,8 @@ export interface RecordOptions {
   /** Frames done, frames in all, estimated milliseconds left. */
   onProgress?: (done: number, total: number, etaMs: number) => void;
   signal?: AbortSignal;
+  /** Told once which encoder makes the file (WebCodecs, or MediaRecorder where it is missing). */
+  onEncoder?: (encoder: string) => void;
 }
 
 /** Most frames one recording makes: 10 minutes at 60 fps. */
@@ -44,10 +47,15 @@ export function checkRecord(o: RecordOptions): number {
   return frames;
 }
 
+/** WebCodecs' video encoder is there (else WebM goes through MediaRecorder). */
+export const hasWebCodecs = (): boolean => typeof VideoEncoder === 'function';
+
 /** Frame i's file name in the zip. */
 export const frameName = (i: number): string => `frame-${String(i).padStart(5, '0')}.png`;
 
-interface Sink {
+export interface Sink {
+  /** Which encoder makes the file, in words for the progress box. */
+  encoder: string;
   add(rgba: Uint8Array, i: number): Promise<void>;
   finish(): Promise<Blob>;
   cancel(): Promise<void>;
@@ -62,6 +70,7 @@ function zipSink(width: number, height: number, texts: Record<string, string>): 
     if (final) done();
   });
   return {
+    encoder: 'PNG frames in a zip',
     async add(rgba, i) {
       const f = new ZipPassThrough(frameName(i)); // PNG is compressed already: store it
       zip.add(f);
@@ -88,6 +97,7 @@ async function webCodecsSink(width: number, height: number, fps: number, codec: 
   output.addVideoTrack(source, { frameRate: fps });
   await output.start();
   return {
+    encoder: `${pick.toUpperCase()} through WebCodecs, muxed by mediabunny`,
     async add(rgba, i) {
       const sample = new mb.VideoSample(rgba, { format: 'RGBA', codedWidth: width, codedHeight: height, timestamp: i / fps, duration: 1 / fps });
       try {
@@ -106,36 +116,6 @@ async function webCodecsSink(width: number, height: number, fps: number, codec: 
   };
 }
 
-/** Without WebCodecs: MediaRecorder timestamps frames by the wall clock, so each is held 1/fps. */
-function mediaRecorderSink(width: number, height: number, fps: number): Sink {
-  const canvas = document.createElement('canvas');
-  canvas.width = width;
-  canvas.height = height;
-  const ctx = canvas.getContext('2d');
-  const stream = canvas.captureStream(0);
-  const track = stream.getVideoTracks()[0] as CanvasCaptureMediaStreamTrack | undefined;
-  if (!ctx || !track) throw new Error('this browser can neither encode video (WebCodecs) nor record a canvas');
-  const rec = new MediaRecorder(stream, { mimeType: MediaRecorder.isTypeSupported('video/webm;codecs=vp9') ? 'video/webm;codecs=vp9' : 'video/webm' });
-  const chunks: Blob[] = [];
-  rec.ondataavailable = (e) => chunks.push(e.data);
-  rec.start();
-  return {
-    async add(rgba) {
-      ctx.putImageData(new ImageData(new Uint8ClampedArray(rgba), width, height), 0, 0);
-      track.requestFrame();
-      await new Promise((r) => setTimeout(r, 1000 / fps));
-    },
-    finish: () =>
-      new Promise((resolve) => {
-        rec.onstop = () => resolve(new Blob(chunks, { type: 'video/webm' }));
-        rec.stop();
-      }),
-    async cancel() {
-      rec.stop();
-    },
-  };
-}
-
 export async function record(app: App, o: RecordOptions): Promise<Blob> {
   const frames = checkRecord(o);
   const { width, height, fps } = o;
@@ -147,9 +127,10 @@ export async function record(app: App, o: RecordOptions): Promise<Blob> {
   const sink =
     o.format === 'png-zip'
       ? zipSink(width, height, viewTexts(app))
-      : typeof VideoEncoder === 'function'
+      : hasWebCodecs()
         ? await webCodecsSink(width, height, fps, o.codec)
-        : mediaRecorderSink(width, height, fps);
+        : mediaRecorderSink(width, height, fps, frames);
+  o.onEncoder?.(sink.encoder);
   const renderer = new RegionRenderer(app);
   const t0 = app.clock.time;
   const started = performance.now();

@@ -1,7 +1,7 @@
 // The panel's "Save PNG & record" folder: screenshot size, record settings, the buttons, and the
 // progress box while one runs. Captures run one at a time; cancel leaves nothing downloaded.
 import type { App } from '../app/app';
-import { MAX_RECORD_SIDE, type RecordFormat, record } from '../capture/record';
+import { MAX_RECORD_SIDE, type RecordFormat, hasWebCodecs, record } from '../capture/record';
 import { screenshot } from '../capture/screenshot';
 import { showProgress } from './capture-progress';
 import type { Panel } from './panel';
@@ -16,6 +16,12 @@ export const SHOT_SIZES: Readonly<Record<string, readonly [number, number] | und
 };
 
 export const ANIMATION_NOTE = 'Only the shader animates (iTime, as on Shadertoy): camera orbit and sliders stay as they are for the whole recording.';
+
+/** Which encoder a WebM gets in this browser, said before recording (the progress box says it again). */
+export const webmEncoderNote = (): string =>
+  hasWebCodecs()
+    ? 'WebM: encoded by WebCodecs (VP9, else VP8).'
+    : 'WebM: this browser has no WebCodecs, so MediaRecorder encodes it, at most 30 frames a second of wall clock; the frames are then re-timed to exactly 1/fps.';
 
 /** Download a Blob under a name; the object URL is freed once the browser has taken it. */
 export function downloadBlob(name: string, blob: Blob): void {
@@ -83,7 +89,7 @@ export function addCaptureControls(panel: Panel, app: App, progressEl: HTMLEleme
         const ext = format === 'webm' ? 'webm' : 'zip';
         void run(`record ${width}×${height}, ${s.fps} fps, ${s.seconds} s`, ANIMATION_NOTE, async (signal, p) => [
           `${stamp(app)}-${width}x${height}-${s.fps}fps.${ext}`,
-          await record(app, { fps: s.fps, seconds: s.seconds, width, height, format, signal, onProgress: (d, n, eta) => p.update(d, n, eta) }),
+          await record(app, { fps: s.fps, seconds: s.seconds, width, height, format, signal, onProgress: (d, n, eta) => p.update(d, n, eta), onEncoder: (e) => p.say(`encoder: ${e}`) }),
         ]);
       },
     },
@@ -92,7 +98,7 @@ export function addCaptureControls(panel: Panel, app: App, progressEl: HTMLEleme
   rec.domElement.title = ANIMATION_NOTE;
   const note = document.createElement('div');
   note.className = 'capture-note';
-  note.textContent = ANIMATION_NOTE;
-  f.domElement.querySelector('.children')?.append(note);
+  note.textContent = `${ANIMATION_NOTE} ${webmEncoderNote()}`;
+  f.$children.append(note);
   f.close();
 }
