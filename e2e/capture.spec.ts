@@ -175,6 +175,8 @@ test('cancelling a recording leaves no download, and the page keeps working', as
   const downloads: string[] = [];
   page.on('download', (d) => downloads.push(d.suggestedFilename()));
   await page.locator('.lil-gui .lil-title', { hasText: 'Save PNG & record' }).click();
+  await expect(page.locator('.capture-note')).toBeVisible();
+  await expect(page.locator('.capture-note')).toContainText(/Only the shader animates.*WebM: encoded by WebCodecs/);
   await page.locator('.lil-gui .lil-controller', { hasText: 'seconds' }).locator('input').first().fill('10');
   await page.locator('.lil-gui .lil-controller', { hasText: 'seconds' }).locator('input').first().press('Enter');
   await page.locator('.lil-gui button', { hasText: /^record$/ }).click();

@@ -120,6 +120,14 @@ test('at 390x844, 1920x1080, 1400x860, 1200x800 and 800x600 the status line, the
     // the editor as a fresh page at this size has it: open from 1200 px up
     if ((await page.locator('#editor').isHidden()) === w >= 1200) await page.locator('#panel').getByRole('button', { name: 'show / hide code editor', exact: true }).click();
     await settle(page);
+    // the canvas reflowed too: 16:9, filling its column one way; on the phone first and full width
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const [col, cv] = await boxesOf(page, ['#viewport', '#view']);
+    if (!col || !cv) throw new Error(`${at}: no canvas`);
+    expect(cv.width / cv.height, `${at}: aspect`).toBeCloseTo(16 / 9, 2);
+    expect(Math.abs(cv.width - col.width) < 1.5 || Math.abs(cv.height - col.height) < 1.5, `${at}: the canvas fills its column one way`).toBe(true);
+    if (w < 600) expect([cv.y, cv.width >= 0.9 * w], `${at}: phone: canvas first, full width`).toEqual([0, true]);
+    else for (const sel of ['#editor', '#panel']) expect(visibleArea(cv, w, h), `${at}: canvas larger than ${sel}`).toBeGreaterThan(visibleArea(await boxOf(page, sel), w, h));
     await page.locator('#panel').getByRole('button', { name: 'copy share link', exact: true }).click();
     await expect(page.locator('#toast')).toBeVisible();
     const [column, canvas, divider, ...boxes] = await boxesOf(page, ['#viewport', '#view', '.ab-divider', ...OVERLAYS]);

@@ -65,6 +65,7 @@ test('without WebCodecs the panel names MediaRecorder as the encoder; cancel dow
   const downloads: string[] = [];
   page.on('download', (d) => downloads.push(d.suggestedFilename()));
   await page.locator('.lil-gui .lil-title', { hasText: 'Save PNG & record' }).click();
+  await expect(page.locator('.capture-note')).toBeVisible();
   await expect(page.locator('.capture-note')).toContainText('no WebCodecs, so MediaRecorder encodes it');
   const seconds = page.locator('.lil-gui .lil-controller', { hasText: 'seconds' }).locator('input').first();
   await seconds.fill('10');
