@@ -120,6 +120,26 @@ test('a saved PNG dropped on a fresh page reopens its technique, parameters and 
   expect(consoleErrors).toEqual([]);
 });
 
+test('"open a saved PNG…" (a picked file, not a drop) reopens its view; a PNG without one is named and left alone', async ({ page, consoleErrors }) => {
+  await openLab(page, 'technique=triplanar&t=1&size=320x180');
+  await page.locator('.lil-gui .lil-title', { hasText: 'Save PNG & record' }).click();
+  const pick = async (png: Buffer, name: string): Promise<void> => {
+    const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.locator('.lil-gui button', { hasText: 'open a saved PNG' }).click()]);
+    await chooser.setFiles({ name, mimeType: 'image/png', buffer: png });
+  };
+  await pick(Buffer.from(encodePng(2, 2, new Uint8Array(16).fill(90), { Software: 'another program' })), 'plain.png');
+  await expect(page.locator('#warnings')).toContainText('plain.png: no view saved in this PNG');
+  expect(page.url()).toContain('technique=triplanar&t=1');
+  const saved = Buffer.from(encodePng(2, 2, new Uint8Array(16).fill(90), { [VIEW_KEY]: 'http://elsewhere.example/lab/?technique=tiling-voronoi&t=3.25&scale=0.8&view=cells' }));
+  await Promise.all([page.waitForURL(/technique=tiling-voronoi/), pick(saved, 'view.png')]);
+  await waitForLab(page);
+  expect(page.url(), 'the saved query opens on this lab, not the host written in the PNG').not.toContain('elsewhere');
+  const s = await page.evaluate(() => window.lab?.state());
+  expect([s?.technique, s?.time, s?.params.scale, s?.params.view]).toEqual(['tiling-voronoi', 3.25, 0.8, 'cells']);
+  await expectRendered(page);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('lab.record: a 2 s, 30 fps, 320x180 WebM has exactly 60 frames of that size at i/30 s (ffprobe), encoded by WebCodecs', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
   await openLab(page, 'technique=triplanar&t=1&size=320x180&gui=0');
