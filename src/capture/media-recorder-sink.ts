@@ -1,7 +1,7 @@
 // The video sink where WebCodecs is missing: each rendered frame is painted on a 2D canvas whose
 // captured stream a MediaRecorder encodes, one requested frame at a time; the result is then
 // re-timed to exactly 1/fps per frame (retime-webm.ts), as WebCodecs' frames are.
-import type { Sink } from './record';
+import type { Sink } from './sink';
 import { retimeWebm } from './retime-webm';
 
 export const mediaRecorderMime = (): string => (MediaRecorder.isTypeSupported('video/webm;codecs=vp9') ? 'video/webm;codecs=vp9' : 'video/webm');

@@ -10,6 +10,7 @@ import { RegionRenderer } from './render-region';
 import { aborted, breathe, viewTexts } from './screenshot';
 import { DEFAULT_TILE, checkWalk, walkTiles } from './tiles';
 import { mediaRecorderSink } from './media-recorder-sink';
+import type { Sink } from './sink';
 
 export type RecordFormat = 'png-zip' | 'webm';
 
@@ -52,14 +53,6 @@ export const hasWebCodecs = (): boolean => typeof VideoEncoder === 'function';
 
 /** Frame i's file name in the zip. */
 export const frameName = (i: number): string => `frame-${String(i).padStart(5, '0')}.png`;
-
-export interface Sink {
-  /** Which encoder makes the file, in words for the progress box. */
-  encoder: string;
-  add(rgba: Uint8Array, i: number): Promise<void>;
-  finish(): Promise<Blob>;
-  cancel(): Promise<void>;
-}
 
 function zipSink(width: number, height: number, texts: Record<string, string>): Sink {
   const parts: Uint8Array[] = [];
