@@ -11,13 +11,19 @@ export const SMALL = 'size=480x270&gui=0';
 /** Stylesheet for baseline screenshots: hides the text overlays (pixels only, not fonts). */
 export const CANVAS_ONLY = 'e2e/canvas-only.css';
 
+/** The console errors and uncaught exceptions of a page from now on (a page of another context too). */
+export function collectConsoleErrors(page: Page): string[] {
+  const errors: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !HARMLESS.some((h) => h.test(m.text()))) errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  return errors;
+}
+
 export const test = base.extend<{ consoleErrors: string[] }>({
   consoleErrors: async ({ page }, use) => {
-    const errors: string[] = [];
-    page.on('console', (m) => {
-      if (m.type() === 'error' && !HARMLESS.some((h) => h.test(m.text()))) errors.push(m.text());
-    });
-    page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+    const errors = collectConsoleErrors(page);
     await use(errors);
     expect(errors, 'console errors').toEqual([]);
   },

@@ -3,7 +3,7 @@
 // overlays (status line, A/B labels, warnings, legend, error list, measure table, toast) never cover
 // each other and stay inside the canvas column, at every size and after resizing between them.
 import type { Browser, Page } from '@playwright/test';
-import { expect, expectRendered, test, waitForLab } from './fixtures';
+import { collectConsoleErrors, expect, expectRendered, test, waitForLab } from './fixtures';
 
 const WINDOWS = [
   [1920, 1080],
@@ -15,13 +15,20 @@ const WINDOWS = [
 
 type Box = { x: number; y: number; width: number; height: number };
 
-/** A fresh context (no stored editor preference), the page at `query`, first frame drawn. */
+/** A fresh context (no stored editor preference), the page at `query`, first frame drawn; close() fails on its console errors. */
 async function open(browser: Browser, width: number, height: number, query: string): Promise<{ page: Page; close: () => Promise<void> }> {
   const ctx = await browser.newContext({ viewport: { width, height }, permissions: ['clipboard-read', 'clipboard-write'] });
   const page = await ctx.newPage();
+  const errors = collectConsoleErrors(page);
   await page.goto(`/?${query}`);
   await waitForLab(page);
-  return { page, close: () => ctx.close() };
+  return {
+    page,
+    close: async () => {
+      await ctx.close();
+      expect(errors, 'console errors of the page').toEqual([]);
+    },
+  };
 }
 
 const boxOf = (page: Page, sel: string): Promise<Box | null> =>
