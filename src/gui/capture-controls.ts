@@ -21,7 +21,7 @@ export const ANIMATION_NOTE = 'Only the shader animates (iTime, as on Shadertoy)
 export const webmEncoderNote = (): string =>
   hasWebCodecs()
     ? 'WebM: encoded by WebCodecs (VP9, else VP8).'
-    : 'WebM: this browser has no WebCodecs, so MediaRecorder encodes it, at most 30 frames a second of wall clock; the frames are then re-timed to exactly 1/fps.';
+    : 'WebM: this browser has no WebCodecs, so MediaRecorder encodes it, one frame at a time; the frames are then re-timed to exactly 1/fps.';
 
 /** Download a Blob under a name; the object URL is freed once the browser has taken it. */
 export function downloadBlob(name: string, blob: Blob): void {
