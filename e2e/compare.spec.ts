@@ -70,9 +70,9 @@ test('the reference of tiling-repeat in the top view is smooth and matches the m
   await openLab(page, `technique=tiling-repeat&camera=top&dist=12&t=2&samples=8&aniso=1&${SMALL}`);
   const plain = await captureCanvas(page);
   const ref = await page.evaluate(async () => Array.from((await window.lab?.reference())?.data ?? []));
-  // one sample per pixel at the finest level: what the reference averages
-  await page.evaluate(() => window.lab?.set({ params: { samples: 1, quality: 'reference' } }));
-  await expect.poll(() => page.evaluate(() => window.lab?.state().params.quality)).toBe('reference');
+  // one sample per pixel at the finest level: what the brute-force reference averages
+  await page.evaluate(() => window.lab?.set({ params: { samples: 1, quality: 'brute' } }));
+  await expect.poll(() => page.evaluate(() => window.lab?.state().params.quality)).toBe('brute');
   const single = await page.evaluate(async () => Array.from((await window.lab?.reference())?.data ?? []));
   const hf = (px: number[]): number => {
     let e = 0;
@@ -88,6 +88,53 @@ test('the reference of tiling-repeat in the top view is smooth and matches the m
   const eOne = hf(single);
   expect(eRef, `high-frequency energy: reference ${eRef.toFixed(2)} vs one sample ${eOne.toFixed(2)}`).toBeLessThan(eOne * 0.92); // measured here: 31.9 vs 37.6
   expect(psnr, `reference vs plain mip-mapped render: PSNR ${psnr.toFixed(2)} dB`).toBeGreaterThan(27); // measured here: 28.5 dB
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the reference converges where brute force does not: its noise in lab.reference, view=noise, and a progress bar', async ({ page, consoleErrors }) => {
+  test.setTimeout(300_000);
+  const w = 240;
+  const h = 136;
+  await openLab(page, `technique=triplanar&t=2&samples=4&size=${w}x${h}`); // gui on: the bar lives there
+  // N/2 against N, the same view: the filtered reference agrees with itself far better than brute force
+  const agree = (quality: 'reference' | 'brute') =>
+    page.evaluate(async (q) => {
+      const r = await window.lab?.reference({ quality: q });
+      return { n: r?.n, half: r?.noise?.n, psnr: r?.noise?.psnr ?? NaN, perPixel: r?.noise?.perPixel.length, max: Math.max(...(r?.noise?.perPixel ?? [])) };
+    }, quality);
+  const ref = await agree('reference');
+  const brute = await agree('brute');
+  expect(ref).toMatchObject({ n: 4, half: 2, perPixel: w * h });
+  expect(ref.psnr, `self-agreement N=2 vs 4: reference ${ref.psnr.toFixed(2)} dB, brute ${brute.psnr.toFixed(2)} dB`).toBeGreaterThan(brute.psnr + 6);
+  expect(ref.max).toBeGreaterThan(0); // silhouettes still differ: the estimate is not blind
+
+  // quality=reference with view=noise: the bar shows strips while it renders, then the heatmap of |R(N/2) - R(N)|
+  await page.evaluate(() => window.lab?.set({ params: { quality: 'reference', view: 'noise', gain: 8 } }));
+  const bar = page.locator('#reference-progress');
+  await expect(bar).toBeVisible();
+  await expect(bar).toContainText(/reference, 4×4 rays \+ 2×2 for the noise view: \d+ \/ \d+ strips/);
+  await expect(bar).toBeHidden({ timeout: 120_000 });
+  const noise = await captureCanvas(page);
+  // where the two agree the heatmap shows its cold end (HEAT_STOPS[0] = 0.05, 0.05, 0.3); they differ at edges
+  let cold = 0;
+  for (let i = 0; i < noise.length; i += 4) if (Math.abs((noise[i] ?? 0) - 13) <= 2 && Math.abs((noise[i + 2] ?? 0) - 77) <= 2) cold++;
+  const share = cold / (w * h);
+  expect(share, `share of pixels where the reference agrees with itself: ${share.toFixed(3)}`).toBeGreaterThan(0.2); // measured here: 0.35 at 240x136, N = 4
+  expect(share).toBeLessThan(1);
+  await expect(page.locator('#legend')).toContainText('reference noise');
+  // brute force in the same view is visibly noisier
+  await page.evaluate(() => window.lab?.set({ params: { quality: 'brute' } }));
+  await expect(bar).toBeVisible();
+  await expect(bar).toBeHidden({ timeout: 120_000 });
+  const bruteNoise = await captureCanvas(page);
+  let coldBrute = 0;
+  for (let i = 0; i < bruteNoise.length; i += 4) if (Math.abs((bruteNoise[i] ?? 0) - 13) <= 2 && Math.abs((bruteNoise[i + 2] ?? 0) - 77) <= 2) coldBrute++;
+  expect(coldBrute / (w * h), `agreeing pixels: brute ${(coldBrute / (w * h)).toFixed(3)} vs reference ${share.toFixed(3)}`).toBeLessThan(share);
+  // bad input never breaks it
+  const bad = await page.evaluate(() => window.lab?.reference({ samples: 0 }).then(() => 'rendered', (e: Error) => e.message));
+  expect(bad).toMatch(/samples must be/);
+  const badCrop = await page.evaluate(() => window.lab?.reference({ crop: [-5, 0, 1e9, 3] }).then(() => 'rendered', (e: Error) => e.message));
+  expect(badCrop).toMatch(/crop must be/);
   expect(consoleErrors).toEqual([]);
 });
 
@@ -110,6 +157,8 @@ test('lab.measure: fetches, GPU time by timer query growing with a heavier shade
     expect(r.gpu.maxMs).toBeGreaterThanOrEqual(r.gpu.medianMs);
     expect(r.reference?.ssim).toBeGreaterThan(0);
     expect(r.reference?.ssim).toBeLessThanOrEqual(1);
+    // the reference's own noise over the same pixels: finer than the technique's error against it
+    expect(r.reference?.floor?.psnr ?? 0, JSON.stringify(r.reference)).toBeGreaterThan(r.reference?.psnr ?? Infinity);
   }
   expect(vor?.gpu.medianMs ?? 0, `voronoi ${vor?.gpu.medianMs} ms vs repeat ${rep?.gpu.medianMs} ms`).toBeGreaterThan((rep?.gpu.medianMs ?? 0) * 1.2);
   expect(rep?.vsUntextured ?? 0).toBeGreaterThan(1);
@@ -121,6 +170,7 @@ test('lab.measure: fetches, GPU time by timer query growing with a heavier shade
   await page.getByText('Measure', { exact: true }).click();
   await expect(page.locator('#measure table')).toContainText('tiling-repeat', { timeout: 120_000 });
   await expect(page.locator('#measure')).toContainText('copy as Markdown');
+  await expect(page.locator('#measure table')).toContainText('ref noise floor');
   expect(consoleErrors).toEqual([]);
 });
 

@@ -86,7 +86,7 @@ test('fuzzed URLs, loaded for real, give the state the parser gives and show eve
   const cheap = (q: string): boolean => {
     const { state } = parseUrl(new URL(`/?${q.replace(/^\?/, '')}`, ORIGIN).search, TECHNIQUES, 'triplanar');
     const area = state.size ? state.size.width * state.size.height : 800 * 500 * Number(state.params.res ?? 1) ** 2;
-    return area <= 480 * 270 && state.params.quality !== 'reference';
+    return area <= 480 * 270 && state.params.quality !== 'reference' && state.params.quality !== 'brute';
   };
   const cases = urlCases(0x0b0e, 600, TECHNIQUES).filter(cheap).slice(0, 16);
   const seen = watch(page);

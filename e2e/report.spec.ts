@@ -54,6 +54,19 @@ test('the report runs at the small size and its numbers are sane', async ({ page
       ...d.rayDiff.rows.flatMap((x) => [x.whole, x.silhouettes, x.elsewhere]),
     ];
     expect(regions.length).toBeGreaterThan(50);
+    // every figure against a reference carries that reference's floor over the same pixels (at the
+    // quick N = 2 the floor, N = 1 against 2, is coarse: it may lie below the figure, so only its presence is checked)
+    const vsRef = [
+      ...d.table.rows.map((x) => x.reference),
+      ...Object.values(d.tableInterior),
+      ...d.gradients.rows.flatMap((x) => [x.whole, x.seams, x.elsewhere]),
+      ...d.rayDiff.rows.flatMap((x) => [x.whole, x.silhouettes, x.elsewhere]),
+    ];
+    for (const m of vsRef) {
+      expect(m?.floor?.psnr, JSON.stringify(m)).toBeGreaterThan(5);
+      expect(m?.floor?.ssim, JSON.stringify(m)).toBeLessThanOrEqual(1);
+    }
+    expect(d.referenceConvergence.psnr, 'the reference agrees with itself better than brute force does').toBeGreaterThan(d.referenceConvergence.brute.psnr);
     for (const m of regions) {
       const msg = JSON.stringify(m);
       expect(m, msg).toBeDefined();
@@ -80,7 +93,7 @@ test('the report runs at the small size and its numbers are sane', async ({ page
     // all eight claims (claim 4 twice: biplanar and biplanar-adaptive), each with a verdict, in the data and in the Markdown
     const c = claims(d);
     expect(c.map((x) => x.id)).toEqual([1, 2, 3, 4, 4, 5, 6, 7, 8]);
-    for (const x of c) expect(['confirmed', 'contradicted', 'not measurable here']).toContain(x.verdict);
+    for (const x of c) expect(['confirmed', 'contradicted', 'not resolved', 'not measurable here']).toContain(x.verdict);
     expect(c[0]?.verdict, c[0]?.measurement).toBe('confirmed'); // exact counts: no reason to differ at any size
     expect(c[2]?.verdict).toBe('not measurable here');
     for (const x of c) expect(md).toContain(`| ${x.id} | ${x.claim.replace(/\|/g, '\\|')} |`);

@@ -5,8 +5,8 @@ import { CANVAS_ONLY, SMALL, expect, expectRendered, openLab, test } from './fix
 
 for (const t of TECHNIQUES) {
   const view = t.params.find((p) => p.name === 'view');
-  // 'diff' needs a comparison: e2e/compare.spec.ts covers it
-  const views = view?.kind === 'choice' ? (t.baselineViews ?? view.options.filter((o) => o !== 'diff')) : ['shaded'];
+  // 'diff' needs a comparison, 'noise' a reference: e2e/compare.spec.ts covers both
+  const views = view?.kind === 'choice' ? (t.baselineViews ?? view.options.filter((o) => o !== 'diff' && o !== 'noise')) : ['shaded'];
   for (const v of views) {
     test(`${t.slug} view=${v} renders and matches its baseline`, async ({ page, consoleErrors }) => {
       await openLab(page, `technique=${t.slug}&t=2&view=${v}&${SMALL}`);

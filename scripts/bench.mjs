@@ -14,9 +14,13 @@
 //     before the shot), beside one plain frame at 320x180 plus readback in the same page;
 //   - the histogram-preserving tables (src/tiling/histogram.ts) built from a 512x512 and a 2048x2048
 //     image, in Node (the transform math alone: the page adds a read-back and an upload), beside
-//     the 512x512 build (how it scales with the pixel count).
+//     the 512x512 build (how it scales with the pixel count);
+//   - the reference at 480x270, N = 8 (triplanar, orbit): the filtered reference alone and with its
+//     noise estimate (N/2 too, as lab.reference and the report render it), beside quality=brute,
+//     the former mode (every fetch at the finest mip), interleaved so load drift hits all alike.
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
-// BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram picks sections.
+// BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
+// BENCH_REF_RUNS (default 2) repeats of the reference section.
 import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
@@ -25,7 +29,8 @@ import { GPU_ARGS, chromiumPath } from './chromium.mjs';
 import { median } from './stats.mjs';
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 7);
-const ONLY = (process.env.BENCH_ONLY ?? 'hot,first,typing,cpu,instrument,capture,histogram').split(',');
+const ONLY = (process.env.BENCH_ONLY ?? 'hot,first,typing,cpu,instrument,capture,histogram,reference').split(',');
+const REF_RUNS = Number(process.env.BENCH_REF_RUNS ?? 2);
 const FILE = 'shaders/techniques/triplanar.glsl';
 const QUERY = '?technique=triplanar&size=480x270&gui=0';
 const OUT = process.env.BENCH_JSON ?? 'bench.json';
@@ -253,6 +258,18 @@ try {
   if (ONLY.includes('histogram')) {
     const builds = await histogramBuilds();
     for (const [size, ms] of builds) figure(`histogram tables, ${size}x${size} image`, ms, builds[0][1], 'ms', 'the 512x512 build');
+  }
+  if (ONLY.includes('reference')) {
+    await page.goto(base + QUERY + '&t=2&samples=8');
+    await page.evaluate(() => window.lab.ready);
+    const modes = { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false }, 'reference + noise': { quality: 'reference', noise: true } };
+    const took = Object.fromEntries(Object.keys(modes).map((k) => [k, []]));
+    for (let i = 0; i < REF_RUNS; i++) {
+      for (const [name, opts] of Object.entries(modes)) {
+        took[name].push(await page.evaluate(async (o) => { const t0 = performance.now(); await window.lab.reference(o); return performance.now() - t0; }, opts));
+      }
+    }
+    for (const name of ['reference', 'reference + noise']) figure(`reference 480x270 N=8, ${name}`, took[name], took.brute, 'ms', 'brute force (quality=brute)');
   }
   writeFileSync(OUT, `${JSON.stringify({ renderer, runs: RUNS, date: new Date().toISOString(), figures }, null, 2)}\n`);
   console.log(`\n${figures.length} figures written to ${OUT}`);

@@ -12,6 +12,8 @@ import { copyText, download, openImportDialog } from './gui/dialogs';
 import { createEditor } from './gui/editor';
 import { startHud } from './gui/hud';
 import { watchInteraction } from './app/interaction';
+import { startReferenceProgress } from './gui/reference-progress';
+import { referenceProgress } from './app/reference';
 import { showLegend } from './gui/legend';
 import { showErrors, showFatal, showWarnings } from './gui/messages';
 import { createPanel } from './gui/panel';
@@ -150,6 +152,7 @@ function main(): void {
   watchInteraction(window, (now) => app.budget.interact(now));
   startHud(byId('hud'), app);
   byId('hud').hidden = !app.gui; // gui=0 is a clean view: no panel, no status line
+  if (app.gui) startReferenceProgress(byId('reference-progress'), referenceProgress);
   window.lab = createLab(app, rendererName(gl));
   refreshMessages();
   app.start();

@@ -3,9 +3,10 @@
 import type { ChoiceParam, FloatParam } from './params';
 
 /** Every debug view any technique has; the order fixes the VIEW_* codes in GLSL. */
-// 'diff' is composed by the app from an A/B pair (compare=<slug>); shaders never see its code.
-// 'normals' came last, so every earlier view keeps its code
-export const VIEW_DOMAIN = ['shaded', 'mip', 'fetches', 'weights', 'cells', 'index', 'diff', 'normals'] as const;
+// 'diff' is composed by the app from an A/B pair (compare=<slug>), 'noise' from the reference at N
+// and N/2 (quality=reference or brute); shaders never see their codes.
+// New views go last, so every earlier view keeps its code
+export const VIEW_DOMAIN = ['shaded', 'mip', 'fetches', 'weights', 'cells', 'index', 'diff', 'normals', 'noise'] as const;
 export type ViewName = (typeof VIEW_DOMAIN)[number];
 
 export const viewParam = (options: readonly ViewName[]): ChoiceParam => ({
@@ -118,10 +119,10 @@ export const quality: ChoiceParam = {
   group: 'view',
   name: 'quality',
   label: 'quality',
-  options: ['normal', 'reference'],
+  options: ['normal', 'reference', 'brute'],
   default: 'normal',
   uniform: false,
-  help: 'reference: the average of N x N sub-pixel rays per pixel, every fetch at the finest mip level (slow; renders in strips)',
+  help: 'reference: the average of N x N sub-pixel rays per pixel, each filtering its own 1/N share of the pixel; brute: the same rays with every fetch at the finest mip level (slow; both render in strips; view=noise shows the reference\'s own error, N/2 against N)',
 };
 
 export const samples: FloatParam = {
@@ -146,7 +147,7 @@ export const diffGain: FloatParam = {
   step: 1,
   default: 8,
   uniform: false,
-  help: 'view=diff shows |A − B| × gain as a heatmap',
+  help: 'view=diff shows |A − B| × gain as a heatmap, view=noise the reference\'s |R(N/2) − R(N)| × gain',
 };
 
 /** The canvas's shape on the page; size=WxH overrides it (1:1 pixels). Not a uniform. */

@@ -2,7 +2,8 @@
 // target, scissor), which programs it pins, how the reference progresses over frames, and how B's
 // compile errors are reported.
 import { describe, expect, it } from 'vitest';
-import { Compositor, type CompositorDeps, type CompositorScene, type Target, referenceStripRows } from '../src/app/compositor';
+import { Compositor, type CompositorDeps, type CompositorScene, type Target } from '../src/app/compositor';
+import { referenceStripRows } from '../src/app/reference';
 import type { ProgramRun } from '../src/app/program-run';
 import type { DrawCall } from '../src/gl/draw';
 import type { ProgramInfo } from '../src/gl/program';
@@ -157,7 +158,8 @@ describe('Compositor', () => {
     expect(pins.get('compositor')).toEqual([info('triplanar:ref')]);
     const strips = drawn.filter((d) => d.program === 'triplanar:ref');
     expect(strips).toHaveLength(frames);
-    expect(strips.every((s) => s.target === 'target0' && s.uniforms.u_footprint === 0 && s.uniforms.u_refN === n)).toBe(true);
+    // each of the N x N rays filters its 1/N share of the pixel
+    expect(strips.every((s) => s.target === 'target0' && s.uniforms.u_footprint === 1 / n && s.uniforms.u_refN === n)).toBe(true);
     expect(strips[0]?.scissor).toEqual([0, h - rows, 200, rows]); // the top strip first
     expect(strips.map((s) => s.scissor?.[3] ?? 0).reduce((a, b) => a + b, 0)).toBe(h);
     // the plain image under the strips, once, before the first strip
@@ -172,6 +174,30 @@ describe('Compositor', () => {
     drawn.length = 0;
     expect(compositor.draw()).toBe(false);
     expect(drawn.map((d) => d.program)).toEqual(['A', 'triplanar:ref', 'blit']);
+  });
+
+  it('quality=brute: the same strips with every fetch at the finest level', () => {
+    const { compositor, drawn } = setup({ params: { quality: 'brute', samples: 4 } });
+    compositor.draw();
+    const strip = drawn.find((d) => d.program === 'triplanar:ref');
+    expect(strip?.uniforms).toMatchObject({ u_footprint: 0, u_refN: 4 });
+  });
+
+  it('view=noise: the reference at N, then at N/2 in a second target, then |R(N/2) - R(N)| as a heatmap', () => {
+    const h = 100;
+    const n = 4;
+    const { compositor, drawn, diffs } = setup({ params: { quality: 'reference', samples: n, view: 'noise', gain: 8 }, height: h });
+    const frames = Math.ceil(h / referenceStripRows(h, n)) + Math.ceil(h / referenceStripRows(h, n / 2));
+    const done: boolean[] = [];
+    for (let i = 0; i < frames; i++) done.push(compositor.draw());
+    expect(done).toEqual([...Array<boolean>(frames - 1).fill(false), true]);
+    const strips = drawn.filter((d) => d.program === 'triplanar:ref');
+    expect(new Set(strips.map((s) => `${s.target} N=${String(s.uniforms.u_refN)}`))).toEqual(new Set(['target0 N=4', 'target1 N=2']));
+    // the reference draws the shaded image: 'noise' is the app's view, not the shader's
+    expect(strips.every((s) => s.view === 'shaded')).toBe(true);
+    expect(diffs).toHaveLength(1);
+    expect(diffs[0]?.slice(0, 3)).toEqual([{ name: 'target0.texture' }, { name: 'target1.texture' }, 8]);
+    expect(compositor.progress).toBe(1);
   });
 
   it('falls back to the plain image when the reference does not compile', () => {

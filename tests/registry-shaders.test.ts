@@ -28,10 +28,10 @@ interface Unit {
 function unitOf(t: Technique): Unit {
   const r = resolveIncludes(t.file, (p) => SOURCES.get(p));
   expect(r.errors, t.slug).toEqual([]);
-  // the builds a technique's files meet: the lab's (prelude, plain or instrumented, + a main) and the
+  // the builds a technique's files meet: the lab's (prelude, plain, instrumented or reference, + a main) and the
   // Shadertoy export
   const exported = exportShadertoy({ tech: t, params: defaults(t.params), lookup: (p) => SOURCES.get(p), textureUrl: (n) => n }).code;
-  const app = [buildPrelude(t.params), buildPrelude(t.params, false, true), MAIN, MAIN_REFERENCE, exported].join('\n');
+  const app = [buildPrelude(t.params), buildPrelude(t.params, false, true), buildPrelude(t.params, false, false, true), MAIN, MAIN_REFERENCE, exported].join('\n');
   const code = r.files.map((f) => stripComments(SOURCES.get(f) ?? '')).join('\n');
   return {
     code,
@@ -83,7 +83,7 @@ describe.each(TECHNIQUES.map((t) => [t.slug, t] as const))('%s: registry entry a
     const view = t.params.find((p): p is ChoiceParam => p.name === 'view' && p.kind === 'choice');
     const writes = (g: string): boolean => new RegExp(`\\b${g}\\s*[+*]?=[^=]`).test(u.code);
     for (const v of view?.options ?? []) {
-      if (v === 'shaded' || v === 'diff') continue; // diff is composed by the app from an A/B pair
+      if (v === 'shaded' || v === 'diff' || v === 'noise') continue; // composed by the app: diff from an A/B pair, noise from two references
       expect(u.code, `${slug}: view=${v} is never drawn`).toMatch(new RegExp(`\\b${choiceDefine(view as ChoiceParam, v)}\\b`));
       if (v === 'cells' || v === 'index') expect(writes('g_debug'), `${slug}: view=${v} shows g_debug, which nothing writes`).toBe(true);
       if (v === 'weights') expect(writes('g_weights'), `${slug}: view=weights shows g_weights, which nothing writes`).toBe(true);

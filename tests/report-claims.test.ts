@@ -72,6 +72,20 @@ describe('report claims', () => {
     expect(verdicts(e)[4]).toBe('contradicted');
   });
 
+  it('claims 5 and 6: a ranking within the reference\'s noise floor is "not resolved"', () => {
+    const d = sampleData();
+    // texture() and textureGrad() near the seams 0.5 dB apart with floors of 25 dB: RMSEs 25.8 vs 24.4, floors 14.3 each
+    for (const r of d.gradients.rows) r.seams = { ...r.seams, psnr: r.lookup === 'texture' ? 19.9 : 20.4, floor: { psnr: 25, ssim: 0.9 } };
+    expect(verdicts(d)[4]).toBe('not resolved');
+    const e = sampleData();
+    // analytic slightly worse than hardware at the silhouettes, within a coarse floor
+    for (const r of e.rayDiff.rows) r.silhouettes = { ...r.silhouettes, psnr: r.derivatives === 'analytic' ? 20.0 : 20.1, floor: { psnr: 30, ssim: 0.95 } };
+    expect(verdicts(e)[5]).toBe('not resolved');
+    // the same difference with a fine floor: resolved, and against the claim
+    for (const r of e.rayDiff.rows) r.silhouettes = { ...r.silhouettes, floor: { psnr: 80, ssim: 1 } }; // floors of 0.03 levels against an RMSE step of 0.3
+    expect(verdicts(e)[5]).toBe('contradicted');
+  });
+
   it('claim 6: analytic leaving too many wrong mips contradicts it', () => {
     const d = sampleData();
     const an = d.rayDiff.rows.find((r) => r.derivatives === 'analytic');

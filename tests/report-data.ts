@@ -12,7 +12,7 @@ function row(technique: string, fetches: number, ms: number, psnr: number, mean 
     gpu: gpu(ms),
     vsUntextured: ms / 20,
     vsOneFetch: ms / 40,
-    reference: { psnr, ssim: 0.95 },
+    reference: { psnr, ssim: 0.95, floor: { psnr: 49.5, ssim: 0.9991 } },
   };
 }
 
@@ -21,6 +21,8 @@ function measurement(rows: MeasureRow[]): Measurement {
 }
 
 const region = (psnr: number, ssim: number, pixels = 1000) => ({ pixels, psnr, ssim });
+/** A region against a reference: with its noise floor over the same pixels. */
+const vsRef = (psnr: number, ssim: number, pixels = 1000, floor = 48) => ({ pixels, psnr, ssim, floor: { psnr: floor, ssim: 0.999 } });
 const cues = (phase: number, grid: number, features: number, std: number): Cues => ({ phase, grid, features, std });
 
 /** Every claim but 3 confirmed. */
@@ -45,17 +47,17 @@ export function sampleData(): ReportData {
     settings: { texture: 'stones', filter: 'mipmap', aniso: 8, scale: 0.5 },
     registry: tableRows.map((r) => ({ slug: r.technique, title: r.title, fetches: r.fetches.max })),
     table: measurement(tableRows),
-    tableInterior: Object.fromEntries(tableRows.map((r) => [r.technique, region(30.5, 0.9412, 50_000)])),
-    referenceConvergence: { n: 8, half: 4, psnr: 31.77, ssim: 0.9436 },
+    tableInterior: Object.fromEntries(tableRows.map((r) => [r.technique, vsRef(30.5, 0.9412, 50_000, 51.2)])),
+    referenceConvergence: { n: 8, half: 4, psnr: 49.83, ssim: 0.9987, interiorPsnr: 51.17, seconds: 19.6, brute: { psnr: 31.77, ssim: 0.9436, interiorPsnr: 31.9, seconds: 15.2 } },
     blend: [2, 4, 8, 16, 32].flatMap((k) =>
       (['orbit', 'seam'] as const).map((view) => ({ k, view, whole: region(30 + k, 0.99), blend: region(k >= 8 ? 36 + k / 4 : 25, k >= 8 ? 0.99 : 0.95, 8225) })),
     ),
     gradients: {
       view: 'seam',
       rows: [
-        { lookup: 'texture', derivatives: 'implicit', whole: region(22, 0.88), seams: region(19.9, 0.886), elsewhere: region(22.7, 0.884) },
-        { lookup: 'grad', derivatives: 'hardware', whole: region(22.6, 0.89), seams: region(22.0, 0.914), elsewhere: region(22.7, 0.889) },
-        { lookup: 'grad', derivatives: 'analytic', whole: region(23, 0.9), seams: region(24.8, 0.945), elsewhere: region(22.7, 0.895) },
+        { lookup: 'texture', derivatives: 'implicit', whole: vsRef(22, 0.88), seams: vsRef(19.9, 0.886), elsewhere: vsRef(22.7, 0.884) },
+        { lookup: 'grad', derivatives: 'hardware', whole: vsRef(22.6, 0.89), seams: vsRef(22.0, 0.914), elsewhere: vsRef(22.7, 0.889) },
+        { lookup: 'grad', derivatives: 'analytic', whole: vsRef(23, 0.9), seams: vsRef(24.8, 0.945), elsewhere: vsRef(22.7, 0.895) },
       ],
       differ: 529,
       differOnSwitch: 529,
@@ -65,9 +67,9 @@ export function sampleData(): ReportData {
     rayDiff: {
       view: 'orbit',
       rows: [
-        { derivatives: 'hardware', whole: region(22.3, 0.78), silhouettes: region(20.1, 0.656), elsewhere: region(21.3, 0.758), wrongMipNear: 337, wrongMipElsewhere: 6 },
-        { derivatives: 'quad', whole: region(22.3, 0.78), silhouettes: region(20.4, 0.668), elsewhere: region(21.2, 0.756), wrongMipNear: 26, wrongMipElsewhere: 0 },
-        { derivatives: 'analytic', whole: region(22.3, 0.78), silhouettes: region(20.4, 0.668), elsewhere: region(21.2, 0.755), wrongMipNear: 25, wrongMipElsewhere: 0 },
+        { derivatives: 'hardware', whole: vsRef(22.3, 0.78), silhouettes: vsRef(20.1, 0.656), elsewhere: vsRef(21.3, 0.758), wrongMipNear: 337, wrongMipElsewhere: 6 },
+        { derivatives: 'quad', whole: vsRef(22.3, 0.78), silhouettes: vsRef(20.4, 0.668), elsewhere: vsRef(21.2, 0.756), wrongMipNear: 26, wrongMipElsewhere: 0 },
+        { derivatives: 'analytic', whole: vsRef(22.3, 0.78), silhouettes: vsRef(20.4, 0.668), elsewhere: vsRef(21.2, 0.755), wrongMipNear: 25, wrongMipElsewhere: 0 },
       ],
       nearPixels: 1895,
       elsewherePixels: 8935,

@@ -30,23 +30,32 @@ describe('report markdown', () => {
       "## 6. The seed's claims",
       '## Reproducing',
     ]);
-    for (const s of ['SwiftShader', 'EXT_disjoint_timer_query_webgl2', 'interleaved', 'finest mip level']) expect(md).toContain(s);
+    for (const s of ['SwiftShader', 'EXT_disjoint_timer_query_webgl2', 'interleaved', 'finest mip level', 'Gaussian window (σ = 1.5', 'not resolved']) expect(md).toContain(s);
   });
 
   it('prints the measured numbers, not made-up ones', () => {
     // table row: fetches, GPU median (min–max), ratios, PSNR/SSIM vs ref, and away from silhouettes
-    expect(md).toContain('| triplanar | 3.00 / 3 | 70.00 (63.00–84.00) | 3.50 | 1.75 | 32.05 | 0.9500 | 30.50 / 0.9412 |');
+    // ... with the reference's noise floor beside every figure against it, and whether the error is resolved
+    expect(md).toContain('| triplanar | 3.00 / 3 | 70.00 (63.00–84.00) | 3.50 | 1.75 | 32.05 | 0.9500 | 49.50 / 0.9991 | 30.50 / 0.9412 (floor 51.20 / 0.9990) | yes / yes |');
     expect(md).toContain('| (untextured scene) | 0 / 0 |');
-    expect(md).toContain('31.77 dB / SSIM 0.9436'); // reference convergence
+    // reference convergence, and the brute-force mode's beside it
+    expect(md).toContain('reference PSNR 49.83 dB (away from silhouettes 51.17 dB) / SSIM 0.9987, 20 s for both; brute force 31.77 dB (31.90 dB) / SSIM 0.9436, 15 s');
     expect(md).toContain('| 8 | 38.00 / 0.9900 | 38.00 / 0.9900 (8225) |');
-    expect(md).toContain('| texture | implicit | 22.00 / 0.8800 | 19.90 / 0.8860 | 22.70 / 0.8840 |');
-    expect(md).toContain('| hardware | 22.30 / 0.7800 | 20.10 / 0.6560 | 21.30 / 0.7580 | 337 (17.8%) / 6 |');
+    expect(md).toContain('| texture | implicit | 22.00 / 0.8800 (floor 48.00 / 0.9990) | 19.90 / 0.8860 (floor 48.00 / 0.9990) | 22.70 / 0.8840 (floor 48.00 / 0.9990) |');
+    expect(md).toContain('| hardware | 22.30 / 0.7800 (floor 48.00 / 0.9990) | 20.10 / 0.6560 (floor 48.00 / 0.9990) | 21.30 / 0.7580 (floor 48.00 / 0.9990) | 337 (17.8%) / 6 |');
     expect(md).toContain('| tiling-virtual | 3.00 / 3 | 55.0 (49.5–66.0) | 1.38 | 0.300 | 0.200 | 0.10 | 0.99 | phase, grid, features |');
     expect(md).not.toMatch(/NaN|undefined|\[object/);
   });
 
+  it('says "not resolved" where an error is within twice its floor', () => {
+    const e = sampleData();
+    const inner = e.tableInterior.biplanar;
+    if (inner) e.tableInterior.biplanar = { ...inner, psnr: 47, floor: { psnr: 48, ssim: 0.999 } };
+    expect(reportMarkdown(e)).toMatch(/\| biplanar \|.*\| yes \/ not resolved \|$/m);
+  });
+
   it('has one claims row per claim, each with a bold verdict', () => {
-    const rows = md.split('\n').filter((l) => /^\| [1-8] \| /.test(l) && /\*\*(confirmed|contradicted|not measurable here)\*\* \|$/.test(l));
+    const rows = md.split('\n').filter((l) => /^\| [1-8] \| /.test(l) && /\*\*(confirmed|contradicted|not resolved|not measurable here)\*\* \|$/.test(l));
     expect(rows.map((l) => l.slice(2, 3))).toEqual(['1', '2', '3', '4', '5', '6', '7', '8']);
   });
 
@@ -54,7 +63,7 @@ describe('report markdown', () => {
     const e = sampleData();
     const r = e.table.rows[0];
     if (r) r.reference = { psnr: Infinity, ssim: 1 };
-    expect(reportMarkdown(e)).toContain('| ∞ | 1.0000 |');
+    expect(reportMarkdown(e)).toContain('| ∞ | 1.0000 | — |');
     const images = [...md.matchAll(/!\[[^\]]*\]\(report\/([^)]+\.png)\)/g)].map((m) => m[1]);
     expect(images).toContain('reference-triplanar.png');
     expect(images.length).toBeGreaterThanOrEqual(12);

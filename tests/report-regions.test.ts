@@ -26,6 +26,16 @@ describe('region metrics', () => {
     expect(regionMetrics(a, b, w, h)).toEqual(r);
   });
 
+  it('with the reference at N/2, the floor is the same metric of it against the reference over the same pixels', () => {
+    const half = b.map((v, i) => (i % 4 === 3 ? v : Math.max(0, v - ((i >> 2) % 2))));
+    const mask = Uint8Array.from({ length: w * h }, (_, p) => (p % w < w / 2 ? 1 : 0));
+    const r = regionMetrics(a, b, w, h, mask, half);
+    const f = regionMetrics(half, b, w, h, mask);
+    expect(r.floor).toEqual({ psnr: f.psnr, ssim: f.ssim });
+    expect(r.psnr).toBe(regionMetrics(a, b, w, h, mask).psnr);
+    expect(regionMetrics(a, b, w, h, mask).floor).toBeUndefined(); // no reference involved: no floor
+  });
+
   it('identical images: infinite PSNR, SSIM 1', () => {
     expect(regionMetrics(a, a, w, h)).toMatchObject({ psnr: Infinity, ssim: 1 });
   });

@@ -16,8 +16,13 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     Footprint f = sceneFootprint(h, fragCoord);
     vec3 p = h.pos * u_scale;
     vec3 albedo;
-    // u_lookup is a uniform, so either branch is uniform control flow, as implicit derivatives need
-    if (u_lookup == LOOKUP_TEXTURE) albedo = sampleBiplanarTexture(iChannel0, p, h.nor, u_k).rgb;
+    // u_lookup is a uniform, so either branch is uniform control flow, as implicit derivatives need;
+    // the ground truth (LAB_REFERENCE) is the seam-free lookup
+    bool implicit = u_lookup == LOOKUP_TEXTURE;
+#ifdef LAB_REFERENCE
+    implicit = false;
+#endif
+    if (implicit) albedo = sampleBiplanarTexture(iChannel0, p, h.nor, u_k).rgb;
     else albedo = sampleBiplanar(iChannel0, p, h.nor, f.dpdx * u_scale, f.dpdy * u_scale, u_k).rgb;
     fragColor = sceneColor(h, albedo);
 }

@@ -20,6 +20,9 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     bool halves = u_left == LEFT_HARDWARE;
     float split = 2.0 * floor(0.25 * iResolution.x);
     bool left = halves && fragCoord.x < split;
+#ifdef LAB_REFERENCE
+    left = false; // the ground truth of both halves: the pixel's own footprint
+#endif
     vec3 dx = left ? hwx : f.dpdx, dy = left ? hwy : f.dpdy;
     vec3 albedo = sampleScene(iChannel0, h.id, h.pos * u_scale, h.nor, dx * u_scale, dy * u_scale,
                               u_k, u_mapping == MAPPING_TRIPLANAR).rgb;

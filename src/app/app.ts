@@ -343,7 +343,7 @@ export class App {
     } else {
       // a caller waiting for the next frame (lab.set, lab.edit), a measurement, a reference or a
       // capture gets full resolution
-      const full = this.afterFrame.length > 0 || this.exact > 0 || this.params.quality === 'reference';
+      const full = this.afterFrame.length > 0 || this.exact > 0 || this.params.quality === 'reference' || this.params.quality === 'brute';
       const budget = full ? 1 : this.budget.scale;
       const s = (typeof this.params.res === 'number' ? this.params.res : 1) * (window.devicePixelRatio || 1) * budget;
       w = Math.max(1, Math.round(c.clientWidth * s));

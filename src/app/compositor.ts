@@ -1,32 +1,22 @@
 // What a frame shows: the technique alone, an A/B split (B right of the divider), the difference
-// view |A - B|, or the ground-truth reference rendered progressively in strips. Moving the divider
-// only changes a scissor rectangle: nothing recompiles.
+// view |A - B|, or the ground-truth reference rendered progressively in strips (reference-view.ts).
+// Moving the divider only changes a scissor rectangle: nothing recompiles.
 import type { DrawCall } from '../gl/draw';
 import type { ParamValues } from '../params';
 import type { SourceError } from '../shaders/includes';
 import type { Technique } from '../techniques';
 import { carryOver } from '../params';
+import type { Target } from './offscreen-target';
 import type { DrawCallFor, ProgramRun } from './program-run';
 import type { Programs } from './programs';
 import { viewNeedsInstrument } from '../shaders/prelude';
+import { compileReference, referenceMode } from './reference';
+import { ReferenceView } from './reference-view';
 
-/** Reference strips are sized so one frame costs about this many plain frames. */
-const REFERENCE_FRAME_COST = 4;
-
-/** Rows of one reference strip for an image `height` rows high at N x N rays per pixel. */
-export const referenceStripRows = (height: number, n: number): number => Math.max(1, Math.round((height * REFERENCE_FRAME_COST) / (n * n)));
+export type { Target } from './offscreen-target';
 
 type Scissor = readonly [number, number, number, number];
 type Framebuffer = WebGLFramebuffer | null;
-
-/** An offscreen image the size of the canvas (gl/targets.ts RenderTarget). */
-export interface Target {
-  readonly framebuffer: WebGLFramebuffer;
-  readonly texture: WebGLTexture;
-  /** (Re)allocate; true when the contents were reset. */
-  ensure(width: number, height: number): boolean;
-  blitTo(target: Framebuffer): void;
-}
 
 /** What the compositor draws with: the GL side is handed in, so the decisions can be tested alone. */
 export interface CompositorDeps {
@@ -61,14 +51,10 @@ export class Compositor {
   split = 0.5;
   /** Compile errors of B or of the reference program (shown like any error). */
   errors: SourceError[] = [];
-  /** Progress of the reference image, 0..1. */
-  progress = 1;
   private a: Target | undefined;
   private b: Target | undefined;
-  private ref: Target | undefined;
   private diff: ReturnType<CompositorDeps['createDiff']> | undefined;
-  private refKey = '';
-  private refRow = 0;
+  private reference: ReferenceView | undefined;
 
   constructor(private readonly deps: CompositorDeps) {}
 
@@ -84,9 +70,14 @@ export class Compositor {
     return { info: built.info, tech: t, params: own };
   }
 
-  /** The reference variant of a technique (N x N rays, finest mip). */
+  /** Progress of the reference image, 0..1 (1 when none is shown). */
+  get progress(): number {
+    return referenceMode(this.deps.scene().params) ? (this.reference?.progress ?? 0) : 1;
+  }
+
+  /** The reference variant of a technique (N x N sub-pixel rays; reference.ts). */
   runReference(tech: Technique, params: ParamValues = this.deps.scene().params): ProgramRun | undefined {
-    const built = this.deps.programs.compile(tech, this.deps.sources(), { reference: true, instrument: viewNeedsInstrument(params.view) });
+    const built = compileReference(this.deps, tech, params.view);
     this.errors = built.errors;
     return built.info ? { info: built.info, tech, params } : undefined;
   }
@@ -97,7 +88,7 @@ export class Compositor {
     const scene = this.deps.scene();
     const { width: w, height: h, params } = scene;
     this.errors = [];
-    if (params.quality === 'reference') return this.drawReference(scene);
+    if (referenceMode(params)) return this.referenceView().draw(scene);
     const info = programs.current?.info;
     if (!info) return true;
     const diff = params.view === 'diff';
@@ -137,36 +128,18 @@ export class Compositor {
 
   private pinned: ProgramRun['info'] | undefined;
 
-  /** One strip of the reference per frame, top to bottom, over the plain image; then it holds. */
-  private drawReference(scene: CompositorScene): boolean {
-    const { drawer, drawCall, programs } = this.deps;
-    const { width: w, height: h, params } = scene;
-    const run = this.runReference(scene.tech, params);
-    const n = Math.round(Number(params.samples ?? 8));
-    const call = run && drawCall({ u_footprint: 0, u_refN: n }, run);
-    if (!call) {
-      const plain = drawCall();
-      if (plain) drawer.draw(plain);
-      return true;
-    }
-    this.pin(call.info);
-    const key = JSON.stringify([programs.version, scene.channelGeneration, scene.tech.slug, params, scene.time, w, h]);
-    this.ref ??= this.deps.createTarget();
-    if (this.ref.ensure(w, h) || key !== this.refKey) {
-      const plain = drawCall();
-      if (!plain) return true;
-      this.refKey = key;
-      this.refRow = h;
-      drawer.draw(plain, this.ref.framebuffer); // the plain image until the strips cover it
-    }
-    if (this.refRow > 0) {
-      const rows = referenceStripRows(h, n);
-      const y = Math.max(0, this.refRow - rows);
-      drawer.draw(call, this.ref.framebuffer, [0, y, w, this.refRow - y]);
-      this.refRow = y;
-    }
-    this.progress = 1 - this.refRow / h;
-    this.ref.blitTo(null);
-    return this.refRow === 0;
+  private referenceView(): ReferenceView {
+    const d = this.deps;
+    this.reference ??= new ReferenceView({
+      drawCall: d.drawCall,
+      drawer: d.drawer,
+      createTarget: () => d.createTarget(),
+      createDiff: () => d.createDiff(),
+      runReference: (t, p) => this.runReference(t, p),
+      pin: (info) => this.pin(info),
+      current: () => d.programs.current?.info,
+      version: () => d.programs.version,
+    });
+    return this.reference;
   }
 }

@@ -8,7 +8,8 @@ import type { App, ProgramRun } from './app';
 import { UNTEXTURED } from '../registry/baselines';
 import { carryOver } from '../params';
 import { CHANNELS } from './channels';
-import { type FetchStats, type MeasureOptions, type Measurement, fetchStats, measure, referencePixels } from './measure';
+import { type FetchStats, type MeasureOptions, type Measurement, fetchStats, measure } from './measure';
+import { type ReferenceImage, type ReferenceRequest, checkReferenceRequest, referenceImage } from './reference';
 import { type ProbeResult, renderProbe } from './probes';
 import { measureHost, probeHost } from './hosts';
 import { shareLink } from './share-link';
@@ -67,8 +68,13 @@ export interface Lab {
   periodicity(): Periodicity;
   /** Fetches, GPU time, error against the reference (and A vs B) for the current view. */
   measure(opts?: MeasureOptions): Promise<Measurement>;
-  /** The ground-truth reference image of the current state (N x N rays, finest mip), bottom-up rows. */
-  reference(): Promise<{ width: number; height: number; data: Uint8Array }>;
+  /**
+   * The ground-truth reference image of the current state, bottom-up rows: N x N sub-pixel rays
+   * (N = `samples`), each filtering its own share of the pixel (`quality` reference, the default) or
+   * every fetch at the finest mip (`brute`); with its noise estimate (the same at N/2 against N, per
+   * pixel and over the image) unless `noise: false`. `crop` [x, y, w, h] (GL rows) draws that region only.
+   */
+  reference(opts?: ReferenceRequest): Promise<ReferenceImage>;
   /** Edit a shader file from the console (kept like a browser edit); resolves after the next frame. */
   edit(path: string, text: string): Promise<void>;
   /** Drop the browser edit of a file. */
@@ -200,12 +206,13 @@ export function createLab(app: App, renderer: string): Lab {
       await app.nextFrame();
     },
     measure: (opts?: MeasureOptions) => app.atFullResolution(() => measure(measureHost(app), opts)),
-    reference() {
+    reference(opts: ReferenceRequest = {}) {
       return app.atFullResolution(async () => {
         const info = app.programs.current?.info;
         if (!info) throw new Error('no program');
-        const data = await referencePixels(measureHost(app), { info, tech: app.tech, params: app.params }, Math.round(Number(app.params.samples ?? 8)));
-        return { width: app.canvas.width, height: app.canvas.height, data };
+        const { width, height } = app.canvas;
+        const o = checkReferenceRequest(opts, app.params, width, height);
+        return referenceImage(measureHost(app), { info, tech: app.tech, params: app.params }, { width, height }, o);
       });
     },
     importShadertoy: (text: string) => importInto(app, text),

@@ -4,7 +4,7 @@
 import { type GL, rendererName } from '../gl/context';
 import type { DrawCall, Drawer } from '../gl/draw';
 import { RenderTarget } from '../gl/targets';
-import { GpuTimer, type TimingMethod, type TimingSummary, nextFrame, summarize } from '../gl/timer';
+import { GpuTimer, type TimingMethod, type TimingSummary, summarize } from '../gl/timer';
 import { psnr, ssim } from '../metrics/image-metrics';
 import { applyValues } from '../param-values';
 import { type ParamValues, carryOver } from '../params';
@@ -13,9 +13,9 @@ import { formatError } from '../shaders/errors';
 import { viewNeedsInstrument } from '../shaders/prelude';
 import type { SourceError } from '../shaders/includes';
 import { type Technique, findTechnique } from '../techniques';
-import { referenceStripRows } from './compositor';
 import type { DrawCallFor, ProgramRun } from './program-run';
 import type { Programs } from './programs';
+import { type ReferenceImage, referenceImage } from './reference';
 
 /** Renders a run offscreen and reads it back (bottom-up rows); undefined when there is nothing to draw. */
 export type RenderOffscreen = (overrides: Record<string, unknown>, run?: ProgramRun) => Uint8Array | undefined;
@@ -36,9 +36,6 @@ export interface MeasureHost {
   invalidate(): void;
 }
 
-/** What a reference render uses: the program cache and the draw path. */
-export type ReferenceHost = Pick<MeasureHost, 'gl' | 'programs' | 'sources' | 'drawCall' | 'drawer'>;
-
 export interface FetchStats {
   mean: number;
   max: number;
@@ -58,8 +55,12 @@ export interface MeasureRow {
   /** GPU time over the untextured scene's, and over the one-fetch plain repeat's. */
   vsUntextured: number;
   vsOneFetch?: number;
-  /** Against the ground-truth reference (absent when the reference was skipped). */
-  reference?: { psnr: number; ssim: number };
+  /**
+   * Against the ground-truth reference (absent when the reference was skipped), with the
+   * reference's own noise floor over the same pixels: the reference at N/2 against the one at N.
+   * A figure at or above its floor (PSNR) says only "as good as the reference can tell".
+   */
+  reference?: { psnr: number; ssim: number; floor?: { psnr: number; ssim: number } };
   /** With `instrumented`: the same program with the debug read-outs compiled in, timed in the same rounds. */
   instrumented?: { gpu: TimingSummary; vsPlain: number };
 }
@@ -99,7 +100,7 @@ export interface MeasureOptions {
    * Called with each technique's image and its reference (RGBA8, bottom-up) as they are compared:
    * lets a caller in the page (the report) add region metrics without rendering either again.
    */
-  onReference?: (technique: string, params: Readonly<ParamValues>, image: Uint8Array, reference: Uint8Array) => void;
+  onReference?: (technique: string, params: Readonly<ParamValues>, image: Uint8Array, reference: ReferenceImage) => void;
 }
 
 
@@ -149,33 +150,6 @@ function instrumentedTiming(t: TimingSummary | undefined, plain: TimingSummary):
 /** The same run with the fetch counter compiled in (its timing run does not pay for it). */
 const counted = (host: MeasureHost, owner: object, run: ProgramRun): ProgramRun => ({ ...run, info: compiledFor(host, owner, run.tech, true) });
 
-/**
- * The reference image of a run, drawn offscreen in strips across frames (the page stays live).
- * `pinOwner`: who keeps the reference program from eviction while it draws (released after).
- */
-export async function referencePixels(host: ReferenceHost, run: ProgramRun, n: number, pinOwner: object = {}): Promise<Uint8Array> {
-  const built = host.programs.compile(run.tech, host.sources(), { reference: true, instrument: viewNeedsInstrument(run.params.view) });
-  if (!built.info) throw new Error(`the reference of ${run.tech.slug} does not compile`);
-  const call = host.drawCall({ u_footprint: 0, u_refN: n }, { info: built.info, tech: run.tech, params: run.params });
-  if (!call) throw new Error('nothing to draw');
-  const target = new RenderTarget(host.gl);
-  // a measurement's own pins stay; the reference joins them while it draws
-  const before = host.programs.pinnedBy(pinOwner);
-  host.programs.pin(pinOwner, [...before, built.info]);
-  try {
-    target.ensure(call.width, call.height);
-    const rows = referenceStripRows(call.height, n);
-    for (let y = 0; y < call.height; y += rows) {
-      host.drawer.draw(call, target.framebuffer, [0, y, call.width, Math.min(rows, call.height - y)]);
-      await nextFrame();
-    }
-    return target.read();
-  } finally {
-    host.programs.pin(pinOwner, before);
-    target.dispose();
-  }
-}
-
 export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Promise<Measurement> {
   const errs = host.errors();
   if (errs[0]) throw new Error(`Fix the compile error first (${formatError(errs[0])}); the last good program keeps running.`);
@@ -222,9 +196,14 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
         vsOneFetch: oneFetch ? gpu.medianMs / Math.max(oneFetch.medianMs, 1e-6) : undefined,
       };
       if (opts.reference !== false) {
-        const ref = await referencePixels(host, r, n, owner);
+        const ref = await referenceImage(host, r, { width, height }, { n, pinOwner: owner });
         const img = images[i] ?? new Uint8Array(0);
-        row.reference = { psnr: psnr(img, ref), ssim: ssim(img, ref, width, height) };
+        const half = ref.noise?.image;
+        row.reference = {
+          psnr: psnr(img, ref.data),
+          ssim: ssim(img, ref.data, width, height),
+          ...(half ? { floor: { psnr: psnr(half, ref.data), ssim: ssim(half, ref.data, width, height) } } : {}),
+        };
         opts.onReference?.(r.tech.slug, r.params, img, ref);
       }
       rows.push(row);

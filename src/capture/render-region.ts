@@ -3,6 +3,7 @@
 // image and u_tileOffset at the rectangle's corner, so each pixel sees the fragCoord, camera and
 // aspect it has in the untiled image. Time can be given per frame (offline recording).
 import type { App } from '../app/app';
+import { referenceMode, referenceParams, referenceUniforms } from '../app/reference';
 import type { Size } from '../app/url-state';
 import type { DrawCall } from '../gl/draw';
 import { DiffPass } from '../gl/diff-pass';
@@ -47,10 +48,13 @@ export class RegionRenderer {
     this.out.ensure(r.width, r.height);
     const fb = this.out.framebuffer;
     const c = app.compositor;
-    if (app.params.quality === 'reference') {
+    const mode = referenceMode(app.params);
+    if (mode) {
+      // the reference itself (view=noise, the page's comparison of N/2 with N, is not captured)
       const run = c.runReference(app.tech);
-      const n = Math.round(Number(app.params.samples ?? 8));
-      app.drawer.draw(sized(run ? app.drawCall({ ...ov, u_footprint: 0, u_refN: n }, run) : app.drawCall(ov)), fb);
+      const n = Math.max(1, Math.round(Number(app.params.samples ?? 8)));
+      const call = run ? app.drawCall({ ...ov, ...referenceUniforms(mode, n) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov);
+      app.drawer.draw(sized(call), fb);
       return this.out.read();
     }
     const info = app.programs.current?.info;

@@ -42,6 +42,15 @@ export class RenderTarget {
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
   }
 
+  /** Fill the whole target with opaque black (a crop drawn alone leaves the rest so). */
+  clear(): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
+    gl.clearColor(0, 0, 0, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+
   /** The target's pixels, rows bottom-up as GL stores them. */
   read(): Uint8Array {
     const gl = this.gl;

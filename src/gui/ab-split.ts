@@ -14,7 +14,7 @@ export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElem
 
   const update = (): void => {
     const b = app.compositor.compare;
-    const on = b !== undefined && app.params.quality !== 'reference';
+    const on = b !== undefined && app.params.quality !== 'reference' && app.params.quality !== 'brute';
     const diff = on && app.params.view === 'diff';
     labelA.hidden = labelB.hidden = !on;
     divider.hidden = !on || diff;

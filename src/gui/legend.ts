@@ -41,8 +41,9 @@ export function showLegend(el: HTMLElement, view: string, texture: { width: numb
       const f = s - i;
       el.append(swatch(css(a.map((v, j) => v + ((b[j] ?? v) - v) * f), 255), String(n)));
     }
-  } else if (view === 'diff') {
-    title.textContent = 'max channel |A − B|';
+  } else if (view === 'diff' || view === 'noise') {
+    // noise: the reference's own error, |R(N/2) − R(N)|, drawn like the difference view
+    title.textContent = view === 'diff' ? 'max channel |A − B|' : 'reference noise: max channel |R(N/2) − R(N)| (quality=reference or brute)';
     el.append(title);
     for (let i = 0; i < HEAT_STOPS.length; i++) {
       const v = i / (HEAT_STOPS.length - 1) / gain;

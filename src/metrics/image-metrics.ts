@@ -1,6 +1,6 @@
 // Image error metrics over RGBA8 pixel arrays: PSNR (own code: one line of math) and SSIM
-// (the ssim.js library, the Wang et al. 2004 definition with its default 11x11 Gaussian window).
-import { ssim as ssimJs } from 'ssim.js';
+// (ssim.ts: Wang et al. 2004, 11x11 Gaussian window, sigma 1.5, on Rec. 601 luma).
+import { ssimGaussian } from './ssim';
 
 /** PSNR cap: identical images report Infinity; callers that need a number use this. */
 export const PSNR_CAP_DB = 100;
@@ -22,9 +22,7 @@ export function psnr(a: Uint8Array | Uint8ClampedArray, b: Uint8Array | Uint8Cla
 
 /** Mean SSIM of two RGBA8 images of the same size (1 = identical). */
 export function ssim(a: Uint8Array | Uint8ClampedArray, b: Uint8Array | Uint8ClampedArray, width: number, height: number): number {
-  if (a.length !== b.length || a.length !== width * height * 4) throw new Error('ssim: sizes differ');
-  const img = (d: Uint8Array | Uint8ClampedArray) => ({ data: new Uint8ClampedArray(d.buffer, d.byteOffset, d.byteLength), width, height });
-  return ssimJs(img(a), img(b)).mssim;
+  return ssimGaussian(a, b, width, height).mssim;
 }
 
 /** Keep only the pixels where mask is true (for metrics over a region, e.g. near silhouettes). */

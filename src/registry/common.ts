@@ -63,5 +63,5 @@ export function offer(params: readonly Param[], name: string, options: readonly 
 
 /** A technique's own parameters, then the shared scene, view, sampler and channel settings. */
 export function withScene(own: readonly Param[], views: readonly ViewName[], channels: readonly Param[]): Param[] {
-  return [...own, ...sceneParams, viewParam([...views, 'diff']), ...measureParams, ...samplerParams, ...layoutParams, ...channels];
+  return [...own, ...sceneParams, viewParam([...views, 'diff', 'noise']), ...measureParams, ...samplerParams, ...layoutParams, ...channels];
 }

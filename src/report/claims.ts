@@ -3,9 +3,10 @@
 // (and printed in the report). Pure code: the same data always gives the same verdicts.
 import { claim8Again } from './markdown-repetition';
 import { f2, f3 } from './format';
+import { differenceResolved } from './resolution';
 import { REPEAT, type ReportData, TILING_METHODS } from './types';
 
-export type Verdict = 'confirmed' | 'contradicted' | 'not measurable here';
+export type Verdict = 'confirmed' | 'contradicted' | 'not resolved' | 'not measurable here';
 
 export interface Claim {
   id: number;
@@ -40,6 +41,7 @@ export const THRESHOLDS = {
 const db = (v: number): string => (Number.isFinite(v) ? `${v.toFixed(1)} dB` : v > 0 ? '∞ dB' : '—');
 const pct = (a: number, b: number): string => `${((100 * a) / Math.max(b, 1)).toFixed(1)}%`;
 const ms = (v: number): string => `${v.toFixed(v < 10 ? 2 : 1)} ms`;
+const floor = (r: { floor?: { psnr: number } }): string => (r.floor ? `floor ${db(r.floor.psnr)}` : 'no floor');
 
 /** The fetch counts that text states (its "Method B": 2 main fetches + 1 index fetch). */
 const STATED_FETCHES: Record<string, number> = { triplanar: 3, biplanar: 2, 'tiling-offset': 4, 'tiling-voronoi': 9, 'tiling-virtual': 3 };
@@ -162,6 +164,8 @@ function claim5(d: ReportData): Claim {
   const share = g.differ > 0 ? g.differOnSwitch / g.differ : 0;
   const seams = g.coarser / g.majorSwitch >= 0.5 && share >= t.seamShare;
   const removed = [hw, grad].every((r) => r.seams.psnr >= tex.seams.psnr + t.seamGainDb && r.seams.psnr >= r.elsewhere.psnr - t.seamResidualDb);
+  // the ranking of textureGrad over texture() near the seams rests on their errors against the reference
+  const resolved = [hw, grad].every((r) => differenceResolved(r.seams, tex.seams) !== false);
   const near = (r: typeof tex): string => `${db(r.seams.psnr)} / SSIM ${f3(r.seams.ssim)} (elsewhere ${db(r.elsewhere.psnr)})`;
   return {
     id: 5,
@@ -173,8 +177,9 @@ function claim5(d: ReportData): Claim {
       `a silhouette). Against the reference near the seams: texture() ${near(tex)}, ` +
       `textureGrad() hardware ${near(hw)}, analytic ${near(grad)}. Confirmed needs: >= 50% of the flip pixels >= 2 levels coarser and >= ${pct(t.seamShare, 1)} ` +
       `of the differences where the planes change (seams exist), and both textureGrad() variants >= ${t.seamGainDb} dB better than texture() near the seams and ` +
-      `within ${t.seamResidualDb} dB of their own error elsewhere (no seam left).`,
-    verdict: seams && removed ? 'confirmed' : 'contradicted',
+      `within ${t.seamResidualDb} dB of their own error elsewhere (no seam left); the textureGrad()/texture() difference larger than the reference's ` +
+      `noise floor near the seams (${floor(tex.seams)}), else not resolved.`,
+    verdict: !resolved ? 'not resolved' : seams && removed ? 'confirmed' : 'contradicted',
   };
 }
 
@@ -190,7 +195,11 @@ function claim6(d: ReportData): Claim {
     return { id: 6, claim: 'Hardware derivatives break mip selection in ray marching; ray differentials fix it.', measurement: 'no silhouette pixels', verdict: 'not measurable here' };
   }
   const broken = hw.wrongMipNear / r.nearPixels >= t.brokenShare;
-  const fixed = an.wrongMipNear <= t.fixedFraction * hw.wrongMipNear && an.silhouettes.psnr >= hw.silhouettes.psnr;
+  const fewer = an.wrongMipNear <= t.fixedFraction * hw.wrongMipNear;
+  const noWorse = an.silhouettes.psnr >= hw.silhouettes.psnr;
+  // "no worse" below the reference's floor cannot be told from "worse"
+  const unresolved = !noWorse && differenceResolved(an.silhouettes, hw.silhouettes) === false;
+  const fixed = fewer && noWorse;
   const line = (x: typeof hw | undefined, name: string): string =>
     x ? `${name} ${x.wrongMipNear} (${pct(x.wrongMipNear, r.nearPixels)}), PSNR ${db(x.silhouettes.psnr)}` : `${name} —`;
   return {
@@ -199,8 +208,9 @@ function claim6(d: ReportData): Claim {
     measurement:
       `Orbit view, within 2 px of a silhouette (${r.nearPixels} textured pixels): pixels whose mip level is > 1 level off the supersampled-footprint reference, ` +
       `and PSNR against the ground-truth reference there: ${line(hw, 'hardware')}; ${line(quad, 'quad (seed rd + dFdx(rd))')}; ${line(an, 'analytic')}${cone ? `; ${line(cone, 'ray cone')}` : ''}. ` +
-      `Broken = hardware >= ${pct(t.brokenShare, 1)} wrong; fixed = analytic <= ${t.fixedFraction}x hardware's count and PSNR no worse.`,
-    verdict: broken && fixed ? 'confirmed' : 'contradicted',
+      `Broken = hardware >= ${pct(t.brokenShare, 1)} wrong; fixed = analytic <= ${t.fixedFraction}x hardware's count and PSNR no worse ` +
+      `(a PSNR difference within the reference's noise floor there, ${floor(an.silhouettes)}, is not resolved).`,
+    verdict: !broken || !fewer ? 'contradicted' : fixed ? 'confirmed' : unresolved ? 'not resolved' : 'contradicted',
   };
 }
 

@@ -102,6 +102,7 @@ export async function runReport(page: Page, o: ReportOptions, log: Log = () => {
   const loadBefore = loadavg()[0] ?? NaN;
   const step = async <T>(name: string, f: () => Promise<T>): Promise<T> => {
     const s = Date.now();
+    log(`${name} … (${((s - t0) / 1000).toFixed(0)} s in)`); // the long steps (references) show they started
     const r = await f();
     log(`${name}: ${((Date.now() - s) / 1000).toFixed(1)} s`);
     return r;

@@ -2,13 +2,17 @@
 import { MEASURE_HEADER, measureRows } from '../metrics/measure-table';
 import { THRESHOLDS, brokenCues, jumpPlace } from './claims';
 import { f2, f3, ms, pct, region, table } from './format';
+import { errorResolved, resolvedCell } from './resolution';
 import { REPEAT, type ReportData, TILING_METHODS } from './types';
 
 export function costTable(d: ReportData): string[] {
-  const head = [...MEASURE_HEADER, 'away from silhouettes: PSNR / SSIM'];
+  const head = [...MEASURE_HEADER, 'away from silhouettes: PSNR / SSIM (floor)', 'resolved: whole / away'];
   const rows = measureRows(d.table).map((r) => {
     const inner = d.tableInterior[r[0] ?? ''];
-    return [...r, inner ? region(inner) : '—'];
+    const ref = d.table.rows.find((x) => x.technique === r[0])?.reference;
+    const whole = ref?.floor ? errorResolved({ pixels: 1, psnr: ref.psnr, ssim: ref.ssim, floor: ref.floor }) : undefined;
+    const away = inner ? errorResolved(inner) : undefined;
+    return [...r, inner ? region(inner) : '—', whole === undefined && away === undefined ? '—' : `${resolvedCell(whole)} / ${resolvedCell(away)}`];
   });
   const px = Object.values(d.tableInterior)[0]?.pixels ?? 0;
   return [
@@ -19,13 +23,16 @@ export function costTable(d: ReportData): string[] {
       'the default `objects=biplanar` runs the method twice in the objects\' blend bands). ' +
       '`gradients` defaults to `lookup=texture`: section 3 compares both lookups. The whole-image error against the reference includes the ' +
       'geometric aliasing of one ray per pixel at every silhouette and at the horizon, the same for all techniques; the last column leaves out ' +
-      `pixels within 2 px of an object edge (${px} textured pixels remain), so only texture filtering differs there.`,
+      `pixels within 2 px of an object edge (${px} textured pixels remain), so only texture filtering differs there. ` +
+      'Every figure against the reference carries the reference\'s noise floor over the same pixels (the reference at N/2 against N); ' +
+      '*resolved* = the error is at least twice its floor in RMSE, so it says something about the technique and not about the reference ' +
+      '(see "How it was measured").',
     '',
     ...table(head, rows),
     '',
     '![triplanar, orbit view](report/triplanar-orbit.png) ![its reference](report/reference-triplanar.png)',
     '',
-    `*Left: triplanar (k = 8). Right: its reference (${d.options.n}×${d.options.n} rays, finest mip).*`,
+    `*Left: triplanar (k = 8). Right: its reference (${d.options.n}×${d.options.n} rays, each filtering its 1/${d.options.n} share of the pixel).*`,
     '',
   ];
 }

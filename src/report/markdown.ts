@@ -43,13 +43,25 @@ function method(d: ReportData): string[] {
       'constant albedo: the cost floor) and of the **one-fetch plain repeat** (`tiling-repeat`).',
     '- **Fetches** are exact: every texture read goes through one GLSL wrapper that counts it; a read-out pass returns the count per pixel, ' +
       'averaged over textured (non-sky) pixels.',
-    `- **Reference** (ground truth): for each technique its own mapping, averaged over ${d.options.n}×${d.options.n} stratified sub-pixel rays per ` +
-      'pixel (box filter), every fetch at the finest mip level: what a perfectly filtered renderer converges to. Its own convergence: the ' +
-      `references at ${c.half}×${c.half} and at ${c.n}×${c.n} rays (triplanar, orbit view) differ by PSNR ${db(c.psnr)} dB / SSIM ${f4(c.ssim)}. ` +
-      `The ${c.n}×${c.n} one is closer to converged than that, but whole-image PSNRs of that order are partly its own sampling noise: compare ` +
-      'techniques with each other, and the region figures, rather than read the absolute values.',
-    '- **Metrics.** PSNR over RGB (8-bit, ∞ for identical images); SSIM from ssim.js (Wang et al. 2004, 11×11 windows on luma). Over a region ' +
-      '(seams, silhouettes): PSNR of the region\'s pixels, SSIM as the mean of the SSIM map over windows centred in the region.',
+    `- **Reference** (ground truth): for each technique its own mapping, blend and shading, averaged over ${d.options.n}×${d.options.n} stratified ` +
+      `sub-pixel rays per pixel (box filter), where each ray filters the texture over its own 1/${d.options.n} × 1/${d.options.n} share of the ` +
+      'pixel (`textureGrad` with the analytic footprint divided by N, trilinear, the highest anisotropy): the shares tile the pixel, so N only ' +
+      'has to resolve edges and the filter\'s shape, not the hundreds of texels a horizon pixel covers. Deliberately imperfect paths take their ' +
+      'correct form there (`texture()` lookups and hardware or quad footprints become the analytic `textureGrad`), so variants of one technique ' +
+      'share one reference. `quality=brute` keeps the former mode, every fetch at the finest mip level. Convergence, triplanar, orbit view, ' +
+      `${c.half}×${c.half} against ${c.n}×${c.n} rays: reference PSNR ${db(c.psnr)} dB (away from silhouettes ${db(c.interiorPsnr)} dB) / SSIM ` +
+      `${f4(c.ssim)}, ${c.seconds.toFixed(0)} s for both; brute force ${db(c.brute.psnr)} dB (${db(c.brute.interiorPsnr)} dB) / SSIM ` +
+      `${f4(c.brute.ssim)}, ${c.brute.seconds.toFixed(0)} s.`,
+    '- **Noise floor and "resolved".** Every figure against a reference carries that reference\'s *floor*: the same metric of the reference at ' +
+      'N/2 against the one at N over the same pixels, a conservative estimate of the reference\'s own error wherever it shrinks at least like ' +
+      '1/N. Over one set of pixels RMSE is a norm, so the measured error m of a technique lies within ± f (the floor\'s RMSE) of its true error: ' +
+      'an error is *resolved* when m ≥ 2 f, and a verdict that ranks two techniques by their error against the reference stands only when their ' +
+      'RMSEs differ by more than the sum of their floors; otherwise it says **not resolved**. Figures of one image against another (biplanar ' +
+      'against triplanar) involve no reference and have no floor.',
+    '- **Metrics.** PSNR over RGB (8-bit, ∞ for identical images); SSIM as Wang et al. 2004 define it: 11×11 Gaussian window (σ = 1.5, ' +
+      'normalised), K1 = 0.01, K2 = 0.03, on Rec. 601 luma, mean over the windows wholly inside the image, no downsampling (`src/metrics/ssim.ts`, ' +
+      'checked against an independent implementation in `tests/ssim.test.ts`). Over a region (seams, silhouettes): PSNR of the region\'s ' +
+      'pixels, SSIM as the mean of the SSIM map over windows centred in the region.',
     '- **Masks** come from the `scene-axes` probe, as in `e2e/mapping.spec.ts`: *seams* = pixels within 1 px of a 2×2 quad where biplanar\'s ' +
       'major or median projection axis changes on one object; *silhouettes* = textured pixels within 2 px of an object-id edge (left out of ' +
       'the seam figures).',

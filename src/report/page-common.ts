@@ -34,15 +34,23 @@ export function axes(lab: Lab): { planes: Uint8Array; id: Uint8Array; aligned: M
   return { planes: channel(img, 0), id, aligned: maskOf(channel(img, 2), (v) => v > 127), textured: maskOf(id, (v) => v > 0) };
 }
 
+/** A reference image and, for its noise floor, the same reference at N/2. */
+export interface Ref {
+  data: Uint8Array;
+  half?: Uint8Array;
+}
+
 /** References the table rendered, by technique, with the parameters they were rendered with. */
-export const references = new Map<string, { key: string; data: Uint8Array }>();
+export const references = new Map<string, Ref & { key: string }>();
 export const paramKey = (p: Readonly<Record<string, unknown>>): string => JSON.stringify(Object.entries(p).sort(([a], [b]) => a.localeCompare(b)));
 
 /** The reference of the current state: the table's if it rendered exactly this one, else a new one. */
-export async function reference(lab: Lab): Promise<Uint8Array> {
+export async function reference(lab: Lab): Promise<Ref> {
   const s = lab.state();
   const hit = references.get(s.technique);
-  return hit && hit.key === paramKey(s.params) ? hit.data : (await lab.reference()).data;
+  if (hit && hit.key === paramKey(s.params)) return hit;
+  const r = await lab.reference();
+  return { data: r.data, half: r.noise?.image };
 }
 
 /** Textured pixels away from every object-id edge: where only texture filtering can differ from the reference. */

@@ -38,7 +38,7 @@ export async function gradients(lab: Lab): Promise<GradientsData> {
   ];
   const params = (v: (typeof variants)[number]) => ({ ...base, lookup: v.lookup, derivatives: v.derivatives === 'implicit' ? 'analytic' : v.derivatives });
   await show(lab, 'gradients', params({ lookup: 'grad', derivatives: 'analytic' }));
-  const ref = await reference(lab); // the mapping at the finest mip: the same for every variant
+  const ref = await reference(lab); // the reference takes the seam-free lookup: the same for every variant
   const ax = axes(lab);
   const { width: w, height: h } = lab.pixels();
   // seams: quads where the projection planes change on ONE object (+1 px); silhouettes (object-id
@@ -54,9 +54,9 @@ export async function gradients(lab: Lab): Promise<GradientsData> {
     images.push(img);
     rows.push({
       ...v,
-      whole: regionMetrics(img.data, ref, w, h),
-      seams: regionMetrics(img.data, ref, w, h, seams),
-      elsewhere: regionMetrics(img.data, ref, w, h, elsewhere),
+      whole: regionMetrics(img.data, ref.data, w, h, undefined, ref.half),
+      seams: regionMetrics(img.data, ref.data, w, h, seams, ref.half),
+      elsewhere: regionMetrics(img.data, ref.data, w, h, elsewhere, ref.half),
     });
   }
   const differ = diffMask(images[0] as Img, images[1] as Img, 4);
@@ -100,9 +100,9 @@ export async function rayDifferentials(lab: Lab, draws = 9): Promise<RayDiffData
     const wrong = levelMismatch(await show(lab, 'ray-differentials', { ...base, derivatives, view: 'mip' }), mipRef, 1);
     rows.push({
       derivatives,
-      whole: regionMetrics(img.data, ref, w, h),
-      silhouettes: regionMetrics(img.data, ref, w, h, near),
-      elsewhere: regionMetrics(img.data, ref, w, h, far),
+      whole: regionMetrics(img.data, ref.data, w, h, undefined, ref.half),
+      silhouettes: regionMetrics(img.data, ref.data, w, h, near, ref.half),
+      elsewhere: regionMetrics(img.data, ref.data, w, h, far, ref.half),
       wrongMipNear: count(and(wrong, and(near, valid))),
       wrongMipElsewhere: count(and(wrong, and(far, valid))),
       cost: await cost(lab, { ...base, derivatives }, draws),

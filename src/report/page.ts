@@ -5,9 +5,9 @@
 // compute region metrics; pixels never leave the page, only numbers (and two PNGs) come back.
 import type { Lab } from '../app/lab-api';
 import { psnr, ssim } from '../metrics/image-metrics';
-import { interiorMask, paramKey, pngDataUrl, reference, references, show } from './page-common';
+import { interiorMask, paramKey, pngDataUrl, references, show } from './page-common';
 import { regionMetrics } from './regions';
-import { type Region, VIEWS } from './types';
+import { type Region, type ReportData, VIEWS } from './types';
 
 export { blendRows, gradients, rayDifferentials } from './page-mapping';
 export { tiling } from './page-tiling';
@@ -26,21 +26,29 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
     reference: true,
     params,
     onReference: (slug, p, img, ref) => {
-      references.set(slug, { key: paramKey(p), data: ref });
-      regions[slug] = regionMetrics(img, ref, w, h, interior);
+      references.set(slug, { key: paramKey(p), data: ref.data, half: ref.noise?.image });
+      regions[slug] = regionMetrics(img, ref.data, w, h, interior, ref.noise?.image);
     },
   });
   return { measurement, interior: regions };
 }
 
-/** How converged the reference is: N/2 x N/2 rays against N x N (triplanar, orbit view); and the latter as a PNG. */
-export async function convergence(lab: Lab, n: number): Promise<{ n: number; half: number; psnr: number; ssim: number; png: string }> {
-  const half = Math.max(1, Math.round(n / 2));
+/**
+ * How converged the reference is: N/2 x N/2 rays against N x N (triplanar, orbit view), for the
+ * reference and for the brute-force mode, timed; and the reference as a PNG.
+ */
+export async function convergence(lab: Lab, n: number): Promise<ReportData['referenceConvergence'] & { png: string }> {
   const { width: w, height: h } = await show(lab, 'triplanar', { ...VIEWS.orbit, view: 'shaded', k: 8, samples: n });
-  const full = await reference(lab);
-  await show(lab, 'triplanar', { samples: half });
-  const a = (await lab.reference()).data;
-  await show(lab, 'triplanar', { samples: n });
-  return { n, half, psnr: psnr(a, full), ssim: ssim(a, full, w, h), png: pngDataUrl(full, w, h) };
+  const interior = interiorMask(lab, w, h);
+  const agree = async (quality: 'reference' | 'brute') => {
+    const t0 = performance.now();
+    const r = await lab.reference({ quality });
+    const seconds = (performance.now() - t0) / 1000;
+    const a = r.noise?.image ?? r.data;
+    return { r, psnr: psnr(a, r.data), ssim: ssim(a, r.data, w, h), interiorPsnr: regionMetrics(a, r.data, w, h, interior).psnr, seconds };
+  };
+  const { r, ...ref } = await agree('reference');
+  const { r: _brute, ...brute } = await agree('brute');
+  return { n, half: r.noise?.n ?? n, ...ref, brute, png: pngDataUrl(r.data, w, h) };
 }
 export { repetition } from './page-repetition';

@@ -1,24 +1,31 @@
 // PSNR and SSIM over a region of the image (a mask), consistent with the whole-image metrics of
-// metrics/image-metrics.ts: PSNR over the RGB of the masked pixels; SSIM as the mean of ssim.js's
-// SSIM map (same library, same defaults) over the windows centred on masked pixels. With an
+// metrics/image-metrics.ts: PSNR over the RGB of the masked pixels; SSIM as the mean of the
+// Gaussian-window SSIM map (metrics/ssim.ts) over the windows centred on masked pixels. With an
 // all-true mask both equal the whole-image values. Pure code.
-import { ssim as ssimJs } from 'ssim.js';
 import { maskPixels, psnr } from '../metrics/image-metrics';
+import { ssimGaussian } from '../metrics/ssim';
 import type { Region } from './types';
 
 type Px = Uint8Array | Uint8ClampedArray;
 
 /** The SSIM map of two RGBA8 images and the pixel each map entry is centred on. */
 export function ssimMap(a: Px, b: Px, width: number, height: number): { data: ArrayLike<number>; width: number; height: number; scale: number; offset: number } {
-  const img = (d: Px) => ({ data: new Uint8ClampedArray(d.buffer, d.byteOffset, d.byteLength), width, height });
-  const m = ssimJs(img(a), img(b)).ssim_map;
-  // ssim.js may downsample large images first (Wang et al.'s "original" rule); windows are 11 px
-  const scale = Math.max(1, Math.round(width / (m.width + 10)));
-  return { data: m.data, width: m.width, height: m.height, scale, offset: 5 };
+  const m = ssimGaussian(a, b, width, height);
+  return { data: m.map, width: m.mapWidth, height: m.mapHeight, scale: 1, offset: m.offset };
 }
 
-/** PSNR and SSIM of a against b over the pixels where mask is non-zero (NaN when empty). */
-export function regionMetrics(a: Px, b: Px, width: number, height: number, mask?: ArrayLike<number>): Region {
+/**
+ * PSNR and SSIM of a against b over the pixels where mask is non-zero (NaN when empty); with
+ * `half` (b's reference at N/2) also b's noise floor over the same pixels.
+ */
+export function regionMetrics(a: Px, b: Px, width: number, height: number, mask?: ArrayLike<number>, half?: Px): Region {
+  const r = metricsOver(a, b, width, height, mask);
+  if (!half || r.pixels === 0) return r;
+  const f = metricsOver(half, b, width, height, mask);
+  return { ...r, floor: { psnr: f.psnr, ssim: f.ssim } };
+}
+
+function metricsOver(a: Px, b: Px, width: number, height: number, mask?: ArrayLike<number>): Region {
   const inMask = (p: number): boolean => (mask ? Boolean(mask[p]) : true);
   let pixels = 0;
   for (let p = 0; p < width * height; p++) if (inMask(p)) pixels++;

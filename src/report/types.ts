@@ -35,6 +35,11 @@ export interface Region {
   pixels: number;
   psnr: number;
   ssim: number;
+  /**
+   * Against a reference: that reference's own noise over the same pixels (the reference at N/2
+   * against N, same metrics). Absent where no reference is involved (A against B).
+   */
+  floor?: { psnr: number; ssim: number };
 }
 
 export interface BlendRow {
@@ -224,8 +229,20 @@ export interface ReportData {
   table: Measurement;
   /** PSNR/SSIM against the reference over textured pixels away from silhouettes, per technique. */
   tableInterior: Record<string, Region>;
-  /** PSNR of the reference at N/2 against the one at N (triplanar, orbit): how converged it is. */
-  referenceConvergence: { n: number; half: number; psnr: number; ssim: number };
+  /**
+   * How converged the reference is (triplanar, orbit): the reference at N/2 against the one at N,
+   * over the whole image and away from silhouettes, and the same for the brute-force mode
+   * (every fetch at the finest mip), with the seconds each took (N and N/2 together).
+   */
+  referenceConvergence: {
+    n: number;
+    half: number;
+    psnr: number;
+    ssim: number;
+    interiorPsnr: number;
+    seconds: number;
+    brute: { psnr: number; ssim: number; interiorPsnr: number; seconds: number };
+  };
   blend: BlendRow[];
   gradients: GradientsData;
   rayDiff: RayDiffData;

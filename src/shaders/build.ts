@@ -27,6 +27,6 @@ export interface BuildOptions {
 
 export function buildFragment(entry: string, lookup: SourceLookup, params: readonly Param[], opts: BuildOptions = {}): FragmentSource {
   const r = resolveIncludes(entry, lookup, 1, opts.before ?? []);
-  const code = [buildPrelude(params, opts.plain, opts.instrument), r.code, `#line 1 0`, opts.reference ? MAIN_REFERENCE : MAIN].join('\n');
+  const code = [buildPrelude(params, opts.plain, opts.instrument, opts.reference), r.code, `#line 1 0`, opts.reference ? MAIN_REFERENCE : MAIN].join('\n');
   return { code, files: [PRELUDE_FILE, ...r.files], errors: r.errors };
 }

@@ -53,7 +53,7 @@ export function paramDeclarations(params: readonly Param[]): string[] {
 export function appDeclarations(): string[] {
   return [
     'uniform int u_probe; // 0 = normal image, 1 = exact fetch-count read-out for lab.fetches()',
-    'uniform float u_footprint; // scales every fetch\'s gradients: 1 = normal, 0 = reference (finest mip level)',
+    'uniform float u_footprint; // scales every fetch\'s gradients: 1 = normal, 1/N = reference (each of N x N rays its sub-pixel footprint), 0 = brute force (finest level)',
     `#define HEAT_MAX ${HEAT_MAX.toFixed(1)}`,
     `const vec3 HEAT_STOPS[${HEAT_STOPS.length}] = vec3[${HEAT_STOPS.length}](${HEAT_STOPS.map(vec3).join(', ')});`,
   ];
@@ -70,11 +70,21 @@ export const INSTRUMENTED_VIEWS: readonly string[] = ['fetches', 'weights', 'cel
 export const viewNeedsInstrument = (view: unknown): boolean => INSTRUMENTED_VIEWS.includes(String(view));
 
 /**
- * `plain`: Shadertoy's header alone, for imported shaders that must see exactly what the site gives.
- * `instrument`: the debug read-outs compiled in (INSTRUMENT_DEFINE).
+ * Defined in the reference variant only: library code whose normal path is deliberately imperfect
+ * (implicit texture() derivatives, hardware dFdx footprints) takes its correct path there, so the
+ * ground truth is the same mapping, blend and shading, filtered right.
  */
-export function buildPrelude(params: readonly Param[], plain = false, instrument = false): string {
-  return [SHADERTOY_HEADER, ...(plain ? [] : appDeclarations()), ...(instrument && !plain ? [INSTRUMENT_DEFINE] : []), ...paramDeclarations(params), ''].join('\n');
+export const REFERENCE_DEFINE = '#define LAB_REFERENCE 1';
+
+/**
+ * `plain`: Shadertoy's header alone, for imported shaders that must see exactly what the site gives.
+ * `instrument`: the debug read-outs compiled in (INSTRUMENT_DEFINE). `reference`: the ground-truth
+ * variant (REFERENCE_DEFINE); it is instrumented only when its view reads the instrumentation, like
+ * any other program.
+ */
+export function buildPrelude(params: readonly Param[], plain = false, instrument = false, reference = false): string {
+  const app = plain ? [] : [...appDeclarations(), ...(instrument ? [INSTRUMENT_DEFINE] : []), ...(reference ? [REFERENCE_DEFINE] : [])];
+  return [SHADERTOY_HEADER, ...app, ...paramDeclarations(params), ''].join('\n');
 }
 
 /**
@@ -97,7 +107,10 @@ void main() {
 
 /**
  * main() of the ground-truth reference: the average of N x N stratified sub-pixel rays (u_refN),
- * each a full mainImage call; the app sets u_footprint = 0 so every fetch reads the finest level.
+ * each a full mainImage call. The app sets u_footprint = 1/N: each ray filters the texture over its
+ * own 1/N x 1/N share of the pixel (the pixel's derivatives / N, anisotropic sampler), so the N x N
+ * shares tile the pixel's footprint; or 0 (quality=brute): every fetch at the finest level, which
+ * converges only as fast as N x N point samples of a minified texture do.
  */
 export const MAIN_REFERENCE = `
 ${TILE_OFFSET}

@@ -5,8 +5,9 @@
 //   vec4 fetchTex(sampler2D s, vec2 uv)                      texture() with implicit derivatives
 //   vec4 fetchMean(sampler2D s)                              the coarsest mip level: the texture's mean colour
 //   vec4 fetchTable(sampler2D t, vec2 uv)                    a lookup-table read (level 0), counted in g_tableFetches
-// u_footprint (app uniform) scales the gradients: 1 normally, 0 for the ground-truth reference,
-// where every fetch reads the finest mip level and the app supersamples the pixel instead.
+// u_footprint (app uniform) scales the gradients: 1 normally; 1/N in the ground-truth reference,
+// whose N x N sub-pixel rays each filter their own 1/N share of the pixel; 0 in the brute-force
+// reference (quality=brute), where every fetch reads the finest mip level.
 // fetchMean reads the 1x1 level (textureLod clamps the level to the last one), so it is the mean only
 // with a mipmapped sampler (filter=mipmap); u_footprint does not touch it: the mean is the mean.
 // Cost: 1 fetch each (fetchTable: 1 table read, which lab.fetches() reports apart as `table`).
@@ -25,8 +26,11 @@ vec4 fetchTex(sampler2D s, vec2 uv) {
 #ifdef LAB_INSTRUMENT
     g_fetches++;
 #endif
-    // u_footprint is a uniform: both branches are uniform control flow for texture()'s derivatives
-    return u_footprint > 0.0 ? texture(s, uv) : textureGrad(s, uv, vec2(0.0), vec2(0.0));
+    // u_footprint is a uniform: both branches are uniform control flow for the implicit derivatives.
+    // In a reference, dFdx(uv) spans one pixel (neighbouring fragments run the same sub-pixel ray),
+    // so scaling it gives the sub-ray's share, as for fetchGrad.
+    if (u_footprint == 1.0) return texture(s, uv);
+    return textureGrad(s, uv, dFdx(uv) * u_footprint, dFdy(uv) * u_footprint);
 }
 
 vec4 fetchMean(sampler2D s) {

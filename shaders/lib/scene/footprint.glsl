@@ -10,6 +10,8 @@
 // Helper used only here: sceneConeWidth (the cone's diameter at the hit).
 //   Footprint sceneFootprint(SceneHit h, vec2 fragCoord)
 // Call it for EVERY pixel, before any branch: the screen-space derivatives need uniform control flow.
+// The ground-truth reference (LAB_REFERENCE) always takes the analytic footprint: it is the pixel's
+// own surface whatever the method under test.
 #ifndef SCENE_FOOTPRINT
 #define SCENE_FOOTPRINT
 #include "trace.glsl"
@@ -38,6 +40,18 @@ Footprint sceneFootprint(SceneHit h, vec2 fragCoord) {
     vec3 rox = h.ro + dFdx(h.ro), rdx = h.rd + dFdx(h.rd);
     vec3 roy = h.ro + dFdy(h.ro), rdy = h.rd + dFdy(h.rd);
     Footprint f;
+#ifdef LAB_REFERENCE
+    // the ground truth takes the analytic footprint whatever the method under test, for the
+    // sub-pixel ray's own share: neighbour rays u_footprint (1/N) of a pixel away, scaled back to one
+    // pixel for the fetch's own 1/N (a one-pixel step would overstate the share wherever the
+    // footprint grows fast across the pixel, towards the horizon)
+    float step = u_footprint > 0.0 ? u_footprint : 1.0;
+    sceneCamera(fragCoord + vec2(step, 0.0), rox, rdx);
+    sceneCamera(fragCoord + vec2(0.0, step), roy, rdy);
+    f.dpdx = rayTangentFootprint(h.pos, h.nor, rox, rdx) / step;
+    f.dpdy = rayTangentFootprint(h.pos, h.nor, roy, rdy) / step;
+    return f;
+#else
     if (u_derivatives == DERIVATIVES_HARDWARE) { f.dpdx = hwx; f.dpdy = hwy; return f; }
     if (u_derivatives == DERIVATIVES_CONE) { rayConeFootprint(h.rd, h.nor, sceneConeWidth(h), f.dpdx, f.dpdy); return f; }
     if (u_derivatives == DERIVATIVES_ANALYTIC) {
@@ -47,6 +61,7 @@ Footprint sceneFootprint(SceneHit h, vec2 fragCoord) {
     f.dpdx = rayTangentFootprint(h.pos, h.nor, rox, rdx);
     f.dpdy = rayTangentFootprint(h.pos, h.nor, roy, rdy);
     return f;
+#endif
 }
 
 #endif

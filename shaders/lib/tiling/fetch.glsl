@@ -9,13 +9,16 @@
 // those of the JUMPED uv, so a 2x2 pixel quad straddling a border sees a derivative of a whole tile,
 // picks a far too coarse mip and draws a seam line along every border (texture-mapping-advanced.md
 // writes the methods that way).
+// The ground-truth reference (LAB_REFERENCE) always takes the continuous derivatives.
 // Cost: 1 fetch.
 #ifndef TILING_FETCH
 #define TILING_FETCH
 #include "../sample/fetch.glsl"
 
 vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
+#ifndef LAB_REFERENCE
     if (u_grads == GRADS_IMPLICIT) return fetchTex(s, uv); // deliberately wrong, to show the seams
+#endif
     return fetchGrad(s, uv, dx, dy);
 }
 

@@ -1,0 +1,48 @@
+// How converged the ground-truth reference is: node scripts/reference-check.mjs [--size WxH] [--n N]
+//   [--brute N] [--techniques a,b] [--no-bias]
+// Prints, per technique, the reference at N/2 against N (orbit view; whole image and textured
+// pixels away from silhouettes), then the reference against brute force at a high count on a
+// 64x64 crop at the horizon and one on an object. Starts its own Vite dev server (as the report).
+import { createServer } from 'vite';
+import { chromium } from 'playwright-core';
+import { GPU_ARGS, chromiumPath } from './chromium.mjs';
+
+const arg = (name, dflt) => {
+  const i = process.argv.indexOf(`--${name}`);
+  return i >= 0 ? process.argv[i + 1] : dflt;
+};
+const [width, height] = arg('size', '480x270').split('x').map(Number);
+const n = Number(arg('n', '8'));
+const bruteN = Number(arg('brute', '32'));
+const only = arg('techniques', '');
+
+const server = await createServer({ server: { port: 0, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'error' });
+await server.listen();
+const url = server.resolvedUrls?.local[0] ?? '';
+const browser = await chromium.launch({ executablePath: chromiumPath(), args: GPU_ARGS });
+try {
+  const page = await browser.newPage({ baseURL: url, viewport: { width: width + 40, height: height + 40 } });
+  page.on('pageerror', (e) => console.error(`[pageerror] ${e.message}`));
+  await page.goto(`/?technique=triplanar&t=2&gui=0&size=${width}x${height}`);
+  await page.waitForFunction(() => window.lab !== undefined);
+  await page.evaluate(() => window.lab.ready);
+  await page.evaluate("import('/src/report/page-reference.ts').then((m) => { window.__ref = m; })");
+  const slugs = only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
+  const extra = { 'ray-differentials': { left: 'same' } };
+  console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n} (PSNR dB)`);
+  for (const s of slugs) {
+    const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
+    console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s)`);
+  }
+  if (!process.argv.includes('--no-bias')) {
+    // GL rows count from the bottom: the horizon band of the orbit view, and the sphere
+    const crops = { horizon: [Math.round(width * 0.1), Math.round(height * 0.62), 64, 64], object: [Math.round(width * 0.42), Math.round(height * 0.3), 64, 64] };
+    for (const [name, crop] of Object.entries(crops)) {
+      const b = await page.evaluate(([c, n, m]) => window.__ref.bias(window.lab, 'triplanar', c, n, m), [crop, n, bruteN]);
+      console.log(`bias, triplanar, ${name} crop [${crop}]: reference N=${n} vs brute N=${bruteN}: ${b.vsBrute.toFixed(2)} dB; reference floor (N/2 vs N) ${b.floor.toFixed(2)} dB; brute floor (${bruteN / 2} vs ${bruteN}) ${b.bruteFloor.toFixed(2)} dB`);
+    }
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}

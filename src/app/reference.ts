@@ -1,0 +1,229 @@
+// The ground-truth reference: N x N sub-pixel rays per pixel, drawn offscreen in strips across
+// frames so the page stays live, and its own noise estimate (the same reference at N/2 against N).
+//
+// Two modes (parameter `quality`):
+//   reference  each ray filters the texture over its own 1/N x 1/N share of the pixel
+//              (u_footprint = 1/N scales the pixel's derivatives; mipmapped sampler at the highest
+//              anisotropy), so the shares tile the pixel's footprint and N only has to resolve the
+//              geometry (edges) and the filter's shape, not hundreds of texels per pixel;
+//   brute      every fetch at the finest mip level (u_footprint = 0): a plain average of N x N
+//              point-like samples, unbiased but slow to converge at the horizon. Kept to validate
+//              the first against on a crop.
+// Why N/2 against N as the noise of the N image: with an error that shrinks at least like 1/N
+// (stratified sampling of edges and of the filter's shape), |R(N/2) - R(N)| >= |R(N) - truth|
+// wherever the convergence is monotone, so it is a conservative floor, at 1/4 of the cost.
+import type { GL } from '../gl/context';
+import type { DrawCall, Drawer } from '../gl/draw';
+import { RenderTarget } from '../gl/targets';
+import { nextFrame } from '../gl/timer';
+import { psnr } from '../metrics/image-metrics';
+import type { ParamValues } from '../params';
+import { viewNeedsInstrument } from '../shaders/prelude';
+import type { DrawCallFor, ProgramRun } from './program-run';
+import type { Programs } from './programs';
+
+export type ReferenceMode = 'reference' | 'brute';
+
+/** What a reference render uses of the page: the program cache and the draw path. */
+export interface ReferenceHost {
+  gl: GL;
+  programs: Pick<Programs, 'compile' | 'pin' | 'pinnedBy'>;
+  sources(): ReadonlyMap<string, string>;
+  drawCall: DrawCallFor<DrawCall>;
+  drawer: Pick<Drawer, 'draw'>;
+}
+
+/** Reference strips are sized so one frame costs about this many plain frames. */
+const REFERENCE_FRAME_COST = 4;
+/** Anisotropy the reference asks for (clamped to what the GPU has): sub-ray footprints at the horizon are long and thin. */
+export const REFERENCE_ANISO = 16;
+
+/** Rows of one reference strip for an image `height` rows high at N x N rays per pixel. */
+export const referenceStripRows = (height: number, n: number): number => Math.max(1, Math.round((height * REFERENCE_FRAME_COST) / (n * n)));
+
+/** The reference mode of a parameter set, if its quality asks for one. */
+export function referenceMode(params: Readonly<ParamValues>): ReferenceMode | undefined {
+  const q = params.quality;
+  return q === 'reference' || q === 'brute' ? q : undefined;
+}
+
+/** N of the noise estimate's coarser reference. */
+export const halfN = (n: number): number => Math.max(1, Math.round(n / 2));
+
+/** Uniforms of a reference draw at N x N rays. */
+export function referenceUniforms(mode: ReferenceMode, n: number): Record<string, number> {
+  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n };
+}
+
+/** The parameters a reference draws with: the shaded image, and for `reference` the best sampler. */
+export function referenceParams(mode: ReferenceMode, params: Readonly<ParamValues>): ParamValues {
+  const view = params.view === 'noise' || params.view === undefined ? 'shaded' : params.view;
+  return mode === 'brute' ? { ...params, view } : { ...params, view, filter: 'mipmap', aniso: REFERENCE_ANISO };
+}
+
+/** The reference variant of a technique; instrumented only where its view reads the instrumentation. */
+export function compileReference(host: { programs: Pick<Programs, 'compile'>; sources(): ReadonlyMap<string, string> }, tech: ProgramRun['tech'], view: unknown) {
+  return host.programs.compile(tech, host.sources(), { reference: true, instrument: viewNeedsInstrument(view) });
+}
+
+/** Where a reference render stands: strips drawn, strips in all, and a time estimate. */
+export interface ReferenceProgress {
+  active: boolean;
+  label: string;
+  strip: number;
+  strips: number;
+  startedMs: number;
+  /** Seconds left, from the mean time per strip so far (NaN before the first strip). */
+  etaS: number;
+}
+
+/** Shared by the page's progressive view and lab.reference(): the progress bar reads it. */
+export const referenceProgress: ReferenceProgress = { active: false, label: '', strip: 0, strips: 0, startedMs: 0, etaS: NaN };
+
+export function startProgress(label: string, strips: number): void {
+  Object.assign(referenceProgress, { active: true, label, strip: 0, strips, startedMs: performance.now(), etaS: NaN });
+}
+
+export function stepProgress(strip: number): void {
+  const p = referenceProgress;
+  p.strip = strip;
+  const per = (performance.now() - p.startedMs) / 1000 / Math.max(1, strip);
+  p.etaS = strip > 0 ? per * (p.strips - strip) : NaN;
+  if (strip >= p.strips) p.active = false;
+}
+
+export interface ReferenceNoise {
+  /** N of the coarser reference. */
+  n: number;
+  /** That reference's pixels (RGBA8, bottom-up): the floor of any region is a metric against it over the region. */
+  image: Uint8Array;
+  /** Per pixel: the largest channel difference |R(N/2) - R(N)| (0..255). */
+  perPixel: Uint8Array;
+  /** The same over the whole image as PSNR (dB) and RMSE (8-bit levels). */
+  psnr: number;
+  rmse: number;
+}
+
+export interface ReferenceImage {
+  width: number;
+  height: number;
+  mode: ReferenceMode;
+  n: number;
+  data: Uint8Array;
+  noise?: ReferenceNoise;
+}
+
+/** [x, y, width, height] in pixels, y from the bottom (GL): a region rendered alone. */
+export type Crop = readonly [number, number, number, number];
+
+/** Strips of an image `height` rows high (or of its crop) at N x N rays. */
+const stripCount = (height: number, n: number, crop?: Crop): number => Math.ceil((crop?.[3] ?? height) / referenceStripRows(height, n));
+
+interface Pass {
+  mode: ReferenceMode;
+  n: number;
+  /** Strips drawn before this pass (of one progress bar over both passes). */
+  base: number;
+  crop?: Crop;
+}
+
+/**
+ * One reference image of a run at N x N rays, drawn offscreen strip by strip; with `crop` only that
+ * region is drawn (the rest of the image is left black). `pinOwner` keeps the reference program
+ * from eviction while it draws, beside that owner's own pins.
+ */
+async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner: object): Promise<Uint8Array> {
+  const built = compileReference(host, run.tech, run.params.view);
+  if (!built.info) throw new Error(`the reference of ${run.tech.slug} does not compile`);
+  const call = host.drawCall(referenceUniforms(pass.mode, pass.n), { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
+  if (!call) throw new Error('nothing to draw');
+  const target = new RenderTarget(host.gl);
+  const before = host.programs.pinnedBy(pinOwner);
+  host.programs.pin(pinOwner, [...before, built.info]);
+  try {
+    target.ensure(call.width, call.height);
+    const rows = referenceStripRows(call.height, pass.n);
+    const [x0, y0, cw, ch] = pass.crop ?? [0, 0, call.width, call.height];
+    if (pass.crop) target.clear();
+    let s = pass.base;
+    for (let y = y0; y < y0 + ch; y += rows) {
+      host.drawer.draw(call, target.framebuffer, [x0, y, cw, Math.min(rows, y0 + ch - y)]);
+      stepProgress(++s);
+      await nextFrame();
+    }
+    return target.read();
+  } finally {
+    host.programs.pin(pinOwner, before);
+    target.dispose();
+  }
+}
+
+/** Per pixel the largest channel difference of two RGBA8 images. */
+export function noiseMap(a: Uint8Array, b: Uint8Array): Uint8Array {
+  const out = new Uint8Array(a.length / 4);
+  for (let p = 0; p < out.length; p++) {
+    const i = 4 * p;
+    out[p] = Math.max(Math.abs((a[i] ?? 0) - (b[i] ?? 0)), Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)), Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)));
+  }
+  return out;
+}
+
+const rmseOf = (db: number): number => (Number.isFinite(db) ? 255 / 10 ** (db / 20) : 0);
+
+export interface ReferenceOptions {
+  n: number;
+  mode?: ReferenceMode;
+  /** Also render at N/2 and return the difference (default true). */
+  noise?: boolean;
+  crop?: Crop;
+  /** Who pins the reference programs while they draw (a measurement passes its own owner). */
+  pinOwner?: object;
+}
+
+/** The reference of a run; with `noise` (default) also the N/2 one and the difference between them. */
+export async function referenceImage(host: ReferenceHost, run: ProgramRun, size: { width: number; height: number }, opts: ReferenceOptions): Promise<ReferenceImage> {
+  const mode = opts.mode ?? 'reference';
+  const n = Math.max(1, Math.round(opts.n));
+  const { width, height } = size;
+  const withNoise = opts.noise !== false;
+  const h = halfN(n);
+  const owner = opts.pinOwner ?? {};
+  const first = stripCount(height, n, opts.crop);
+  const strips = first + (withNoise ? stripCount(height, h, opts.crop) : 0);
+  startProgress(`${mode} of ${run.tech.slug}, ${n}×${n} rays${withNoise ? ` + ${h}×${h} for its noise` : ''}`, strips);
+  try {
+    const data = await render(host, run, { mode, n, base: 0, crop: opts.crop }, owner);
+    if (!withNoise) return { width, height, mode, n, data };
+    const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop }, owner);
+    const db = psnr(image, data);
+    return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db) } };
+  } finally {
+    referenceProgress.active = false; // also when a draw failed: the bar must not stay up
+  }
+}
+
+/** What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise estimate, a crop. */
+export interface ReferenceRequest {
+  samples?: number;
+  quality?: ReferenceMode;
+  noise?: boolean;
+  crop?: Crop;
+}
+
+/** A request checked against the canvas size: bad input throws a message that says what is allowed. */
+export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<ParamValues>, width: number, height: number): ReferenceOptions {
+  const n = Number(r.samples ?? params.samples ?? 8);
+  if (!Number.isFinite(n) || n < 1 || n > 64) throw new Error('lab.reference: samples must be 1..64');
+  const mode = r.quality ?? (params.quality === 'brute' ? 'brute' : 'reference');
+  if (mode !== 'reference' && mode !== 'brute') throw new Error('lab.reference: quality must be reference or brute');
+  const c: unknown = r.crop;
+  const inside = (v: unknown[]): boolean => {
+    if (!v.every(Number.isInteger)) return false;
+    const [x = -1, y = -1, w = 0, h = 0] = v as number[];
+    return x >= 0 && y >= 0 && w > 0 && h > 0 && x + w <= width && y + h <= height;
+  };
+  if (c !== undefined && !(Array.isArray(c) && c.length === 4 && inside(c))) {
+    throw new Error(`lab.reference: crop must be [x, y, width, height] in whole pixels inside ${width}x${height}`);
+  }
+  return { n, mode, noise: r.noise, crop: c as Crop | undefined };
+}

@@ -1,0 +1,71 @@
+// How good the ground truth is, measured in the lab page (scripts/reference-check.mjs and the
+// report): its self-agreement (the reference at N/2 against N, over the whole image and over
+// textured pixels away from silhouettes) per technique, and its bias against the brute-force mode
+// at a high ray count on small crops.
+import type { Lab } from '../app/lab-api';
+import type { Crop } from '../app/reference';
+import { psnr } from '../metrics/image-metrics';
+import { interiorMask, show } from './page-common';
+import { regionMetrics } from './regions';
+import { VIEWS } from './types';
+
+export interface SelfAgreement {
+  technique: string;
+  n: number;
+  half: number;
+  /** PSNR of the reference at N/2 against N, whole image and away from silhouettes. */
+  whole: number;
+  interior: number;
+  seconds: number;
+}
+
+/** Self-agreement of each technique's reference, orbit view, at the canvas size. */
+export async function selfAgreement(lab: Lab, slugs: string[], n: number, params: Record<string, Record<string, unknown>> = {}): Promise<SelfAgreement[]> {
+  const { width: w, height: h } = await show(lab, 'triplanar', { ...VIEWS.orbit, view: 'shaded' });
+  const interior = interiorMask(lab, w, h);
+  const out: SelfAgreement[] = [];
+  for (const slug of slugs) {
+    await show(lab, slug, { ...VIEWS.orbit, view: 'shaded', ...(params[slug] ?? {}) });
+    const t0 = performance.now();
+    const r = await lab.reference({ samples: n });
+    const half = r.noise?.image ?? r.data;
+    out.push({ technique: slug, n, half: r.noise?.n ?? n, whole: psnr(half, r.data), interior: regionMetrics(half, r.data, w, h, interior).psnr, seconds: (performance.now() - t0) / 1000 });
+  }
+  return out;
+}
+
+/** Pixels of a crop out of a full RGBA8 image (bottom-up rows). */
+function cropOf(px: Uint8Array, width: number, [x0, y0, cw, ch]: Crop): Uint8Array {
+  const out = new Uint8Array(cw * ch * 4);
+  for (let y = 0; y < ch; y++) out.set(px.subarray(((y0 + y) * width + x0) * 4, ((y0 + y) * width + x0 + cw) * 4), y * cw * 4);
+  return out;
+}
+
+export interface Bias {
+  technique: string;
+  crop: Crop;
+  n: number;
+  bruteN: number;
+  /** The reference at N against brute force at bruteN: the bias plus both noises. */
+  vsBrute: number;
+  /** The reference's own floor (N/2 against N) and brute force's (bruteN/2 against bruteN) on the crop. */
+  floor: number;
+  bruteFloor: number;
+}
+
+/** The reference against brute force on a crop (orbit view). */
+export async function bias(lab: Lab, technique: string, crop: Crop, n: number, bruteN: number): Promise<Bias> {
+  const { width: w } = await show(lab, technique, { ...VIEWS.orbit, view: 'shaded' });
+  const ref = await lab.reference({ samples: n, crop });
+  const brute = await lab.reference({ samples: bruteN, quality: 'brute', crop });
+  const c = (px: Uint8Array | undefined): Uint8Array => cropOf(px ?? new Uint8Array(0), w, crop);
+  return {
+    technique,
+    crop,
+    n,
+    bruteN,
+    vsBrute: psnr(c(ref.data), c(brute.data)),
+    floor: psnr(c(ref.noise?.image), c(ref.data)),
+    bruteFloor: psnr(c(brute.noise?.image), c(brute.data)),
+  };
+}
