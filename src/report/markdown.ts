@@ -57,7 +57,11 @@ function method(d: ReportData): string[] {
       '1/N. Over one set of pixels RMSE is a norm, so the measured error m of a technique lies within ± f (the floor\'s RMSE) of its true error: ' +
       'an error is *resolved* when m ≥ 2 f, and a verdict that ranks two techniques by their error against the reference stands only when their ' +
       'RMSEs differ by more than the sum of their floors; otherwise it says **not resolved**. Figures of one image against another (biplanar ' +
-      'against triplanar) involve no reference and have no floor.',
+      'against triplanar) involve no reference and have no floor. Where the reference does NOT shrink like 1/N the floor is too small: ' +
+      'wherever the shading is non-linear in a filtered texture whose sub-pixel share still covers many texels (the fog towards the horizon on ' +
+      'display-encoded colours; the non-linear blends of tiling-virtual, tiling-hex and tiling-histogram), shading the filtered colour differs ' +
+      'from averaging shaded texels, and that bias is common to N/2 and N. README "The reference" gives it against brute force at N = 64 on a ' +
+      'horizon crop: larger than the floor there. Near the horizon, read "resolved" with that in mind.',
     '- **Metrics.** PSNR over RGB (8-bit, ∞ for identical images); SSIM as Wang et al. 2004 define it: 11×11 Gaussian window (σ = 1.5, ' +
       'normalised), K1 = 0.01, K2 = 0.03, on Rec. 601 luma, mean over the windows wholly inside the image, no downsampling (`src/metrics/ssim.ts`, ' +
       'checked against an independent implementation in `tests/ssim.test.ts`). Over a region (seams, silhouettes): PSNR of the region\'s ' +
