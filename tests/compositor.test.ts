@@ -3,7 +3,7 @@
 // compile errors are reported.
 import { describe, expect, it } from 'vitest';
 import { Compositor, type CompositorDeps, type CompositorScene, type Target } from '../src/app/compositor';
-import { referenceStripRows } from '../src/app/reference';
+import { referenceProgress, referenceStripRows } from '../src/app/reference';
 import type { ProgramRun } from '../src/app/program-run';
 import type { DrawCall } from '../src/gl/draw';
 import type { ProgramInfo } from '../src/gl/program';
@@ -174,6 +174,20 @@ describe('Compositor', () => {
     drawn.length = 0;
     expect(compositor.draw()).toBe(false);
     expect(drawn.map((d) => d.program)).toEqual(['A', 'triplanar:ref', 'blit']);
+  });
+
+  it('leaving the reference view before it is complete hides its progress and restarts it on return', () => {
+    const { compositor, drawn, scene } = setup({ params: { quality: 'reference', samples: 8 } });
+    compositor.draw();
+    expect(referenceProgress.active).toBe(true);
+    scene.params = { ...scene.params, quality: 'normal' };
+    compositor.draw();
+    expect(referenceProgress.active).toBe(false);
+    scene.params = { ...scene.params, quality: 'reference' };
+    drawn.length = 0;
+    compositor.draw();
+    expect(drawn[0]).toMatchObject({ program: 'A', target: 'target0' }); // the plain image again under the first strip
+    expect(referenceProgress).toMatchObject({ active: true, strip: 1 });
   });
 
   it('quality=brute: the same strips with every fetch at the finest level', () => {

@@ -89,6 +89,7 @@ export class Compositor {
     const { width: w, height: h, params } = scene;
     this.errors = [];
     if (referenceMode(params)) return this.referenceView().draw(scene);
+    this.reference?.leave();
     const info = programs.current?.info;
     if (!info) return true;
     const diff = params.view === 'diff';

@@ -6,7 +6,7 @@ import type { ParamValues } from '../params';
 import type { Technique } from '../techniques';
 import type { Target } from './offscreen-target';
 import type { DrawCallFor, ProgramRun } from './program-run';
-import { halfN, referenceMode, referenceParams, referenceStripRows, referenceUniforms, startProgress, stepProgress } from './reference';
+import { halfN, referenceMode, referenceParams, referenceProgress, referenceStripRows, referenceUniforms, startProgress, stepProgress } from './reference';
 
 type Scissor = readonly [number, number, number, number];
 
@@ -97,6 +97,14 @@ export class ReferenceView {
       this.full.target.blitTo(null);
     }
     return complete;
+  }
+
+  /** The page left the reference view: an unfinished image restarts next time, and its bar goes. */
+  leave(): void {
+    if (this.full.row === 0 && this.half.row === 0) return;
+    this.full.row = this.half.row = 0;
+    this.key = '';
+    referenceProgress.active = false;
   }
 
   private step(s: Strips, call: DrawCall, h: number, n: number): void {
