@@ -28,7 +28,12 @@ try {
   await page.evaluate(() => window.lab.ready);
   await page.evaluate("import('/src/report/page-reference.ts').then((m) => { window.__ref = m; })");
   const slugs = only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
-  const extra = { 'ray-differentials': { left: 'same' } };
+  // each technique with its own channels: a switch carries same-named values over (triplanar's
+  // iChannel1, the stones normal map, would otherwise become tiling-virtual's index texture)
+  const channels = await page.evaluate(() =>
+    Object.fromEntries(window.lab.techniques().map((t) => [t.slug, Object.fromEntries(t.params.filter((p) => /^ch\d$/.test(p.name)).map((p) => [p.name, p.default]))])),
+  );
+  const extra = Object.fromEntries(Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}) }]));
   console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n} (PSNR dB)`);
   for (const s of slugs) {
     const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
