@@ -253,7 +253,7 @@ export class App {
    */
   renderSize(): { width: number; height: number } {
     const c = this.canvas;
-    const full = this.size !== undefined || this.afterFrame.length > 0 || this.exact > 0 || this.params.quality === 'reference' || this.params.view === 'diff';
+    const full = this.size !== undefined || this.afterFrame.length > 0 || this.exact > 0 || this.params.quality === 'reference' || this.params.quality === 'brute' || this.params.view === 'diff';
     const s = full ? 1 : this.budget.scale;
     if (s >= 1) return { width: c.width, height: c.height };
     return { width: Math.max(1, Math.round(c.width * s)), height: Math.max(1, Math.round(c.height * s)) };
@@ -380,8 +380,6 @@ export class App {
     if (this.size) {
       ({ width: w, height: h } = this.size);
     } else {
-      // a caller waiting for the next frame (lab.set, lab.edit), a measurement, a reference or a
-      // capture gets full resolution
       // the frame budget's scale does not touch the drawing buffer (a resize stalls the GPU
       // process): scene() draws the frame smaller and the compositor scales it up
       const s = (typeof this.params.res === 'number' ? this.params.res : 1) * (window.devicePixelRatio || 1);

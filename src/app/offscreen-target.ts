@@ -1,0 +1,11 @@
+// An offscreen image the size of the canvas, as the compositor and the reference view use it
+// (gl/targets.ts RenderTarget implements it; the unit tests fake it).
+export interface Target {
+  readonly framebuffer: WebGLFramebuffer;
+  readonly texture: WebGLTexture;
+  /** (Re)allocate; true when the contents were reset. */
+  ensure(width: number, height: number): boolean;
+  blitTo(target: WebGLFramebuffer | null): void;
+  /** Scale its lower-left width x height region up onto the whole of a to.width x to.height target. */
+  blitScaled(width: number, height: number, target: WebGLFramebuffer | null, to: { width: number; height: number }): void;
+}
