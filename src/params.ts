@@ -89,11 +89,19 @@ export function defaults(params: readonly Param[]): ParamValues {
 
 /**
  * Values for a technique's parameter list: keep every current value the list also has (so shared
- * settings survive a technique switch), default the rest.
+ * settings survive a technique switch), default the rest. `from`: the parameter list the current
+ * values belong to. Channels past iChannel0 carry over only where both lists give them the same
+ * default, that is the same role: triplanar's normal map is not tiling-virtual's index texture.
+ * iChannel0, the material, always carries (a loaded image stays on).
  */
-export function carryOver(params: readonly Param[], current: ParamValues): ParamValues {
+export function carryOver(params: readonly Param[], current: ParamValues, from?: readonly Param[]): ParamValues {
   const out: ParamValues = {};
   for (const p of params) {
+    const other = from && /^ch[1-9]$/.test(p.name) ? from.find((q) => q.name === p.name) : undefined;
+    if (from && other?.default !== undefined && other.default !== p.default) {
+      out[p.name] = p.default;
+      continue;
+    }
     const v = current[p.name];
     out[p.name] = v !== undefined && coerce(p, v).warning === undefined ? v : p.default;
   }

@@ -277,8 +277,9 @@ export class App {
       return false;
     }
     if (t !== this.tech) {
+      const from = this.tech.params;
       this._tech = t;
-      this._params = carryOver(t.params, this.params);
+      this._params = carryOver(t.params, this.params, from);
       this.rebuild();
       this.events.technique?.();
     }

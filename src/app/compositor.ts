@@ -78,7 +78,7 @@ export class Compositor {
   runB(view?: string, params: ParamValues = this.deps.scene().params): ProgramRun | undefined {
     const t = this.compare;
     if (!t) return undefined;
-    const own = carryOver(t.params, params);
+    const own = carryOver(t.params, params, this.deps.scene().tech.params);
     if (view) own.view = view;
     const built = this.deps.programs.compile(t, this.deps.sources(), { instrument: viewNeedsInstrument(own.view) });
     this.errors = built.errors.map((e) => ({ ...e, message: `(B: ${t.slug}) ${e.message}` }));

@@ -30,6 +30,7 @@ export function probeHost(app: App): ProbeHost {
     },
     sources: () => app.sources(),
     params: () => app.params,
+    paramList: () => app.tech.params,
     size: () => ({ width: app.canvas.width, height: app.canvas.height }),
     renderOffscreen: (overrides, run) => app.renderOffscreen(overrides, run),
   };

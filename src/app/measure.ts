@@ -129,7 +129,7 @@ export function fetchStats(render: RenderOffscreen, run?: ProgramRun): FetchStat
 
 /** The run of `t` for a measurement, pinned for `owner` as soon as it is compiled. */
 function runFor(host: MeasureHost, owner: object, t: Technique, current: ParamValues, extra: Record<string, unknown> = {}): ProgramRun {
-  const params = carryOver(t.params, current);
+  const params = carryOver(t.params, current, host.scene().tech.params);
   applyValues(params, extra, { params: t.params, owner: t.slug }, { kind: 'throw', prefix: 'measure: ' });
   return { info: compiledFor(host, owner, t, viewNeedsInstrument(params.view)), tech: t, params };
 }

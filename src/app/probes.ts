@@ -2,7 +2,7 @@
 // view, scale, sampler, channels) carried over, then the caller's values, through the same
 // validation as any parameter. The running program and the canvas are left untouched.
 import { applyValues } from '../param-values';
-import { type ParamValues, carryOver } from '../params';
+import { type Param, type ParamValues, carryOver } from '../params';
 import { findProbe } from '../registry/probes';
 import type { SourceError } from '../shaders/includes';
 import type { ProgramRun } from './program-run';
@@ -12,8 +12,9 @@ import type { Programs } from './programs';
 export interface ProbeHost {
   programs: Pick<Programs, 'compile'>;
   sources(): ReadonlyMap<string, string>;
-  /** The current values, whose shared settings the probe takes over. */
+  /** The current values, whose shared settings the probe takes over, and the list they belong to. */
   params(): ParamValues;
+  paramList(): readonly Param[];
   size(): { width: number; height: number };
   renderOffscreen(overrides: Record<string, unknown>, run: ProgramRun): Uint8Array | undefined;
 }
@@ -41,7 +42,7 @@ export function renderProbe(host: ProbeHost, slug: string, values: Record<string
   // probes read the debug read-outs (fetch counts, blend weights): always the instrumented variant
   const built = host.programs.compile(tech, host.sources(), { instrument: true });
   if (!built.info) return fail('compile failed', built.errors);
-  const params = carryOver(tech.params, host.params());
+  const params = carryOver(tech.params, host.params(), host.paramList());
   const warnings = applyValues(params, values, { params: tech.params, owner: `probe ${slug}` }, { kind: 'collect' });
   const data = host.renderOffscreen({}, { info: built.info, tech, params });
   return data ? { width, height, data, errors: [], warnings } : fail('nothing to draw');
