@@ -211,8 +211,9 @@ try {
         const gl = canvas.getContext('webgl2');
         const px = new Uint8Array(4);
         const poll = () => {
-          if (window.lab.programVersion() > v) {
-            // the frame that swapped has been submitted in this rAF turn; wait until it is done
+          // the whole new image on the canvas (an idle slow frame is drawn in strips: the last one)
+          if (window.lab.frameStats().shownVersion > v) {
+            // that frame has been submitted in this rAF turn; wait until it is done
             requestAnimationFrame(() => { gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); resolve(performance.timeOrigin + performance.now()); });
           } else requestAnimationFrame(poll);
         };

@@ -84,6 +84,8 @@ export class App {
   private wholeFrameMs = 0;
   /** Strips of the frame drawn last (1: drawn whole). */
   drawnStrips = 1;
+  /** Program version of the last whole frame the canvas shows (a frame in strips counts once whole). */
+  shownVersion = -1;
   /** Render scale of the last frame drawn (1: full resolution). */
   drawnScale = 1;
   /** rAF time of the last frame that drew, for the frame time the budget sees. */
@@ -486,6 +488,7 @@ export class App {
       this.safeMode.afterDraw();
       const waiting = this.channels.pending(); // after drawing, which starts any new loads
       this.dirty = !complete; // a progressive reference keeps drawing until it is complete
+      if (complete) this.shownVersion = this.programs.version;
       // the interval since the last drawn frame is what the user waits (the GPU's time included)
       if (this.lastDrawAt !== undefined) {
         const interval = now - this.lastDrawAt;
