@@ -86,6 +86,9 @@ export class App {
   drawnStrips = 1;
   /** Program version of the last whole frame the canvas shows (a frame in strips counts once whole). */
   shownVersion = -1;
+  /** Whole frames shown per second (a frame drawn in strips counts once), for the status line. */
+  shownFps = 0;
+  private lastShownAt: number | undefined;
   /** Render scale of the last frame drawn (1: full resolution). */
   drawnScale = 1;
   /** rAF time of the last frame that drew, for the frame time the budget sees. */
@@ -467,6 +470,7 @@ export class App {
       }
       if (!this.dirty && this.clock.paused) {
         this.lastDrawAt = undefined; // an idle gap is no frame time
+        this.lastShownAt = undefined;
         return;
       }
       if (!this.programs.current) {
@@ -488,7 +492,14 @@ export class App {
       this.safeMode.afterDraw();
       const waiting = this.channels.pending(); // after drawing, which starts any new loads
       this.dirty = !complete; // a progressive reference keeps drawing until it is complete
-      if (complete) this.shownVersion = this.programs.version;
+      if (complete) {
+        this.shownVersion = this.programs.version;
+        if (this.lastShownAt !== undefined && now > this.lastShownAt) {
+          const fps = 1000 / (now - this.lastShownAt);
+          this.shownFps = this.shownFps === 0 ? fps : this.shownFps + (fps - this.shownFps) * 0.2;
+        }
+        this.lastShownAt = now;
+      }
       // the interval since the last drawn frame is what the user waits (the GPU's time included)
       if (this.lastDrawAt !== undefined) {
         const interval = now - this.lastDrawAt;

@@ -6,7 +6,10 @@ export function startHud(el: HTMLElement, app: App): void {
     const c = app.clock;
     const state = c.paused ? 'paused' : 'running';
     const scale = app.budget.scale < 1 ? ` (${Math.round(app.budget.scale * 100)}% while interacting)` : '';
-    el.textContent = `${state} · t=${c.time.toFixed(2)}s · ${c.fps.toFixed(0)} fps · ${app.canvas.width}×${app.canvas.height}${scale} · ${app.tech.slug}`;
+    // whole frames shown per second; a slow idle frame is drawn in strips between inputs
+    const fps = app.shownFps >= 10 ? app.shownFps.toFixed(0) : app.shownFps.toFixed(1);
+    const strips = app.drawnStrips > 1 ? ` (in ${app.drawnStrips} strips)` : '';
+    el.textContent = `${state} · t=${c.time.toFixed(2)}s · ${fps} fps${strips} · ${app.canvas.width}×${app.canvas.height}${scale} · ${app.tech.slug}`;
   };
   update();
   window.setInterval(update, 250);
