@@ -21,7 +21,8 @@
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
 // BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
 // BENCH_DRAWS (default 7) draws per program and round in the instrument section; BENCH_REF_RUNS
-// (default 2) repeats of the reference section; BENCH_PORT the server port.
+// (default 2) repeats of the reference section; BENCH_PORT the server port; BENCH_TYPING_QUERY
+// more URL parameters for the typing pages (e.g. &budget=20).
 import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
@@ -258,7 +259,7 @@ try {
       return big.evaluate(() => window.lab.techniques().map((t) => t.slug));
     })();
     for (const slug of slugs) {
-      await big.goto(`${base}?technique=${slug}`);
+      await big.goto(`${base}?technique=${slug}${process.env.BENCH_TYPING_QUERY ?? ''}`);
       await big.waitForFunction(() => window.lab !== undefined);
       await big.evaluate(() => window.lab.ready);
       // a comment line typed at the end of the file: compiles (debounced) to the same image
