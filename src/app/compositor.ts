@@ -11,7 +11,7 @@ import type { DrawCallFor, ProgramRun } from './program-run';
 import type { Programs } from './programs';
 import { viewNeedsInstrument } from '../shaders/prelude';
 import { compileReference, referenceMode } from './reference';
-import { ReferenceView } from './reference-view';
+import { type ReferenceScene, ReferenceView } from './reference-view';
 
 export type { Target } from './offscreen-target';
 
@@ -31,14 +31,8 @@ export interface CompositorDeps {
   createDiff(): { draw(a: WebGLTexture, b: WebGLTexture, gain: number, width: number, height: number): void };
 }
 
-export interface CompositorScene {
-  tech: Technique;
-  params: ParamValues;
-  time: number;
-  width: number;
-  height: number;
-  /** Changes whenever a channel's texture can have changed (restarts the reference). */
-  channelGeneration: number;
+/** The reference view's scene (channelGeneration restarts the reference), and how this frame is drawn. */
+export interface CompositorScene extends ReferenceScene {
   /**
    * Set while the frame budget renders below full resolution: the canvas's size. The frame is then
    * drawn at width x height into the corner of an offscreen target as large as the canvas (so a
