@@ -113,32 +113,6 @@ static double median_of(const double *v, int n) {
     return m;
 }
 
-typedef void (*DrawFn)(int which, void *ctx);
-
-/* Time `count` draws interleaved in every round, after warm-up; ms[i * rounds + r]. */
-static void time_interleaved(int count, int rounds, int warmup, DrawFn draw, void *ctx, double *ms) {
-    GLuint *q = calloc(count, sizeof(GLuint));
-    for (int r = -warmup; r < rounds; r++) {
-        genQueries(count, q);
-        for (int i = 0; i < count; i++) {
-            draw(i, ctx);
-            beginQuery(GL_TIME_ELAPSED_EXT, q[i]);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-            endQuery(GL_TIME_ELAPSED_EXT);
-        }
-        for (int i = 0; i < count; i++) {
-            GLuint64 ns = 0;
-            queryResult64(q[i], GL_QUERY_RESULT_EXT, &ns);
-            if (r >= 0) ms[i * rounds + r] = ns / 1e6;
-        }
-        GLint disjoint = 0;
-        glGetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
-        if (disjoint && r >= 0) r--; /* a disjoint round is measured again */
-        deleteQueries(count, q);
-    }
-    free(q);
-}
-
 static void print_ms(const double *ms, int rounds) {
     printf("\"ms\":[");
     for (int r = 0; r < rounds; r++) printf("%s%.5f", r ? "," : "", ms[r]);

@@ -195,4 +195,30 @@ static void load_timer_queries(void) {
     if (!genQueries || !beginQuery || !endQuery || !queryResult64) die("no GL_EXT_disjoint_timer_query");
 }
 
+typedef void (*DrawFn)(int which, void *ctx);
+
+/* Time `count` draws interleaved in every round, after warm-up; ms[i * rounds + r]. */
+static void time_interleaved(int count, int rounds, int warmup, DrawFn draw, void *ctx, double *ms) {
+    GLuint *q = calloc(count, sizeof(GLuint));
+    for (int r = -warmup; r < rounds; r++) {
+        genQueries(count, q);
+        for (int i = 0; i < count; i++) {
+            draw(i, ctx);
+            beginQuery(GL_TIME_ELAPSED_EXT, q[i]);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            endQuery(GL_TIME_ELAPSED_EXT);
+        }
+        for (int i = 0; i < count; i++) {
+            GLuint64 ns = 0;
+            queryResult64(q[i], GL_QUERY_RESULT_EXT, &ns);
+            if (r >= 0) ms[i * rounds + r] = ns / 1e6;
+        }
+        GLint disjoint = 0;
+        glGetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
+        if (disjoint && r >= 0) r--; /* a disjoint round is measured again */
+        deleteQueries(count, q);
+    }
+    free(q);
+}
+
 #endif

@@ -16,6 +16,13 @@
 
 #define MAX_TECH 64
 
+/* DrawFn for time_interleaved: technique `which`'s program and textures. */
+static void bind_tech(int which, void *ctx) {
+    const Tech *t = (const Tech *)ctx + which;
+    glUseProgram(t->prog);
+    for (int u = 0; u < 4; u++) { glActiveTexture(GL_TEXTURE0 + u); glBindTexture(GL_TEXTURE_2D, t->tex[u]); }
+}
+
 int main(int argc, char **argv) {
     if (argc < 6) die("usage: harness <dir> <width> <height> <rounds> <warmup>");
     setvbuf(stdout, NULL, _IOLBF, 0); /* one JSON line at a time, even into a pipe */
@@ -80,30 +87,10 @@ int main(int argc, char **argv) {
     glViewport(0, 0, width, height);
 
     double *ms = calloc((size_t)nt * rounds, sizeof(double));
-    GLuint *q = calloc((size_t)nt, sizeof(GLuint));
-    for (int r = -warmup; r < rounds; r++) {
-        genQueries(nt, q);
-        for (int i = 0; i < nt; i++) {
-            glUseProgram(techs[i].prog);
-            for (int u = 0; u < 4; u++) { glActiveTexture(GL_TEXTURE0 + u); glBindTexture(GL_TEXTURE_2D, techs[i].tex[u]); }
-            beginQuery(GL_TIME_ELAPSED_EXT, q[i]);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-            endQuery(GL_TIME_ELAPSED_EXT);
-        }
-        for (int i = 0; i < nt; i++) {
-            GLuint64 ns = 0;
-            queryResult64(q[i], GL_QUERY_RESULT_EXT, &ns);
-            if (r >= 0) ms[i * rounds + r] = ns / 1e6;
-        }
-        GLint disjoint = 0;
-        glGetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
-        if (disjoint && r >= 0) r--; /* a disjoint round is measured again */
-        deleteQueries(nt, q);
-    }
+    time_interleaved(nt, rounds, warmup, bind_tech, techs, ms);
     for (int i = 0; i < nt; i++) {
         /* a look at the pixels: the image must not be flat */
-        glUseProgram(techs[i].prog);
-        for (int u = 0; u < 4; u++) { glActiveTexture(GL_TEXTURE0 + u); glBindTexture(GL_TEXTURE_2D, techs[i].tex[u]); }
+        bind_tech(i, techs);
         glDrawArrays(GL_TRIANGLES, 0, 3);
         int sw = 64, sh = 64;
         unsigned char *px = malloc(sw * sh * 4);

@@ -483,10 +483,10 @@ export class App {
       this.safeMode.beforeDraw();
       const d0 = performance.now();
       this.frameMouse = this.mouse.uniform();
-      const scene = this.scene();
-      this.drawnScale = scene.width / Math.max(1, this.canvas.width);
-      const strips = scene.strips ?? 1;
       const complete = this.compositor.draw();
+      const scene = this.compositor.drawn;
+      this.drawnScale = (scene?.width ?? this.canvas.width) / Math.max(1, this.canvas.width);
+      const strips = scene?.strips ?? 1;
       drawMs = performance.now() - d0;
       this.pacer.drawn(now);
       this.safeMode.afterDraw();

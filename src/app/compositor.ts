@@ -65,6 +65,8 @@ export class Compositor {
   /** The frame being drawn in strips: its draw call, what it shows, and the row the next strip ends at. */
   private strip: { call: DrawCall; key: string; row: number } | undefined;
   private reference: ReferenceView | undefined;
+  /** The scene the last draw() showed (its size, strips): what the frame loop reads back. */
+  drawn: CompositorScene | undefined;
 
   constructor(private readonly deps: CompositorDeps) {}
 
@@ -96,6 +98,7 @@ export class Compositor {
   draw(): boolean {
     const { drawer, drawCall, programs } = this.deps;
     const scene = this.deps.scene();
+    this.drawn = scene;
     const { width: w, height: h, params } = scene;
     this.errors = [];
     if (referenceMode(params)) return this.referenceView().draw(scene);
