@@ -258,6 +258,17 @@ try {
       await big.evaluate(() => window.lab.ready);
       return big.evaluate(() => window.lab.techniques().map((t) => t.slug));
     })();
+    // the floor under every figure below: the same window with no lab, a textarea typed into,
+    // alone and beside a WebGL canvas of the lab's canvas size presented every animation frame
+    // (what a running lab makes the page composite each frame, whatever its shader costs)
+    const canvasSize = await big.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height]; });
+    for (const withCanvas of [false, true]) {
+      await big.setContent(`<textarea id=t style="width:400px;height:300px"></textarea>${withCanvas ? `<canvas id=c width=${canvasSize[0]} height=${canvasSize[1]}></canvas>` : ''}`);
+      if (withCanvas) await big.evaluate(() => { const gl = document.getElementById('c').getContext('webgl2'); const f = () => { gl.clearColor(Math.random(), 0.3, 0.3, 1); gl.clear(gl.COLOR_BUFFER_BIT); requestAnimationFrame(f); }; requestAnimationFrame(f); });
+      await big.locator('#t').click();
+      const floor = await inputLatency(big, () => big.keyboard.type('x'), 16);
+      figure(`typing floor: bare page${withCanvas ? ` + ${canvasSize.join('x')} canvas` : ''}`, floor, 50, 'ms', 'target (p95 target 100)');
+    }
     for (const slug of slugs) {
       await big.goto(`${base}?technique=${slug}${process.env.BENCH_TYPING_QUERY ?? ''}`);
       await big.waitForFunction(() => window.lab !== undefined);

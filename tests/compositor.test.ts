@@ -136,13 +136,15 @@ describe('Compositor', () => {
     ]);
   });
 
-  it('idle and slow: draws the frame in strips offscreen with one draw call, and shows it when whole', () => {
+  it('slow: draws the frame in strips offscreen with one draw call, and shows it when whole', () => {
     const { compositor, drawn, scene } = setup({ width: 200, height: 100 });
     scene.strips = 3;
     expect(compositor.draw()).toBe(false);
+    expect(compositor.shaded).toBe(200 * 34); // what the strip cost: its pixels
     scene.time = 2; // time moves on between strips: the frame keeps the uniforms of its first strip
     expect(compositor.draw()).toBe(false);
     expect(compositor.draw()).toBe(true);
+    expect(compositor.shaded).toBe(200 * 32);
     expect(drawn.map((d) => [d.program, d.target, d.scissor])).toEqual([
       ['A', 'target0', [0, 66, 200, 34]],
       ['A', 'target0', [0, 32, 200, 34]],
@@ -150,14 +152,34 @@ describe('Compositor', () => {
       ['blit', 'target0->canvas', undefined],
     ]);
     expect(new Set(drawn.slice(0, 3).map((d) => d.uniforms)).size).toBe(1);
-    // a parameter change starts the frame again from the top
+    // a parameter change does not restart it (a slider dragged on every event would never show a
+    // frame): the frame finishes with its own values, the next one takes the new ones
     drawn.length = 0;
     compositor.draw();
     scene.params = { ...scene.params, k: 9 };
+    const first = drawn[0]?.uniforms;
     compositor.draw();
-    expect(drawn.map((d) => d.scissor)).toEqual([
-      [0, 66, 200, 34],
-      [0, 66, 200, 34],
+    compositor.draw();
+    compositor.draw();
+    expect(drawn.map((d) => d.scissor)).toEqual([[0, 66, 200, 34], [0, 32, 200, 34], [0, 0, 200, 32], undefined, [0, 66, 200, 34]]);
+    expect(drawn[2]?.uniforms).toBe(first);
+    // a new size does restart it
+    drawn.length = 0;
+    scene.width = 100;
+    compositor.draw();
+    expect(drawn.map((d) => d.scissor)).toEqual([[0, 66, 100, 34]]);
+  });
+
+  it('below full resolution too: the strips fill the corner of the scaled-up target, shown scaled when whole', () => {
+    const { compositor, drawn, scene } = setup({ width: 50, height: 40 });
+    scene.output = { width: 200, height: 160 };
+    scene.strips = 2;
+    expect(compositor.draw()).toBe(false);
+    expect(compositor.draw()).toBe(true);
+    expect(drawn.map((d) => [d.program, d.target, d.scissor, d.uniforms.to])).toEqual([
+      ['A', 'target0', [0, 20, 50, 20], undefined],
+      ['A', 'target0', [0, 0, 50, 20], undefined],
+      ['blit', 'target0->canvas', [0, 0, 50, 40], '200x160'],
     ]);
   });
 

@@ -5,6 +5,7 @@ import { type GL, contextLost } from '../gl/context';
 import { DiffPass } from '../gl/diff-pass';
 import { Drawer, type DrawCall } from '../gl/draw';
 import { createFence } from '../gl/fence';
+import { FrameGpuClock } from '../gl/frame-clock';
 import { RenderTarget } from '../gl/targets';
 import { type Filter, SamplerCache } from '../gl/textures';
 import { applyValues } from '../param-values';
@@ -18,6 +19,7 @@ import { Clock } from './clock';
 import { Compositor, type CompositorScene } from './compositor';
 import { type DrawInputs, drawCallFor } from './draw-call';
 import { FrameBudget } from './frame-budget';
+import { FrameCost } from './frame-cost';
 import { FramePacer } from './frame-pacing';
 import { Mouse, type OrbitDelta } from './mouse';
 import type { ProgramRun } from './program-run';
@@ -80,8 +82,12 @@ export class App {
   readonly budget = new FrameBudget();
   /** At most one frame in flight on the GPU (app/frame-pacing.ts). */
   readonly pacer: FramePacer;
-  /** What a whole frame at full resolution costs (ms), for drawing it in strips when idle. */
-  private wholeFrameMs = 0;
+  /** GPU time of each submitted frame, for sizing strips (gl/frame-clock.ts). */
+  private readonly gpuClock: FrameGpuClock;
+  /** What frames cost at any size, from the submissions drawn (app/frame-cost.ts). */
+  private readonly cost = new FrameCost();
+  /** Pixels the previous submission shaded (Compositor.shaded), for the wall-time estimate. */
+  private lastShaded = 0;
   /** Strips of the frame drawn last (1: drawn whole). */
   drawnStrips = 1;
   /** Program version of the last whole frame the canvas shows (a frame in strips counts once whole). */
@@ -119,6 +125,7 @@ export class App {
     this.samplers = new SamplerCache(gl);
     this.mouse = new Mouse(canvas, (d) => this.orbit(d));
     this.pacer = new FramePacer(() => createFence(gl));
+    this.gpuClock = new FrameGpuClock(gl);
     this.safeMode = new SafeMode(
       {
         workspace: this.workspace,
@@ -164,6 +171,7 @@ export class App {
   markLost(): void {
     this._lost = true;
     this.pacer.clear();
+    this.gpuClock.clear();
   }
 
   clearWarnings(): void {
@@ -195,6 +203,7 @@ export class App {
     this.compositor.compare = compare;
     this.compositor.split = split;
     this.pacer.clear();
+    this.gpuClock.clear();
     this._lost = false;
     this.rebuild();
   }
@@ -237,18 +246,32 @@ export class App {
       height: r.height,
       channelGeneration: this.channels.generation,
       ...(scaled ? { output: { width: this.canvas.width, height: this.canvas.height } } : {}),
-      ...(scaled ? {} : { strips: this.stripCount() }),
+      strips: this.stripCount(r.width, r.height),
     };
   }
 
   /**
-   * Idle, with frames that cost more than twice the budget: draw each in strips of about one budget,
-   * so an input waits for one strip. Never for a caller waiting for a frame or anything exact.
+   * Learn what earlier frames cost: the GPU's times of those whose results have come back (before
+   * this frame is laid out, so a slow first frame is not followed by another whole one), else the
+   * wall time since the last submission (after drawing, at `now`).
    */
-  private stripCount(): number {
-    const b = this.budget.budgetMs;
-    if (b <= 0 || this.afterFrame.length > 0 || this.exact > 0 || this.budget.interacting(performance.now())) return 1;
-    return this.wholeFrameMs > 2 * b ? Math.min(16, Math.ceil(this.wholeFrameMs / b)) : 1;
+  private learnCost(now: number | undefined): void {
+    if (this.gpuClock.available) {
+      for (const r of this.gpuClock.poll()) this.cost.gpu(r.ms, r.tag);
+    } else if (now !== undefined) {
+      if (this.lastDrawAt !== undefined) this.cost.interval(now - this.lastDrawAt, this.lastShaded, this.drawnStrips > 1);
+      this.lastShaded = this.compositor.shaded;
+    }
+  }
+
+  /**
+   * Frames that cost more than 1.5 budgets at the size they render at (below full resolution too,
+   * once the budget's smallest scale is not enough) are drawn in strips of about one budget, so an
+   * input waits for one strip, not a frame. Never for a caller waiting for a frame or anything exact.
+   */
+  private stripCount(width: number, height: number): number {
+    if (this.afterFrame.length > 0 || this.exact > 0) return 1;
+    return this.cost.strips(width, height, this.budget.budgetMs);
   }
 
   /**
@@ -480,10 +503,13 @@ export class App {
       }
       // the GPU is still on the last frame: queue nothing behind it (the frame comes next turn)
       if (!this.pacer.ready(now)) return;
+      this.learnCost(undefined);
       this.safeMode.beforeDraw();
       const d0 = performance.now();
       this.frameMouse = this.mouse.uniform();
+      this.gpuClock.begin();
       const complete = this.compositor.draw();
+      this.gpuClock.end(this.compositor.shaded);
       const scene = this.compositor.drawn;
       this.drawnScale = (scene?.width ?? this.canvas.width) / Math.max(1, this.canvas.width);
       const strips = scene?.strips ?? 1;
@@ -500,13 +526,9 @@ export class App {
         }
         this.lastShownAt = now;
       }
-      // the interval since the last drawn frame is what the user waits (the GPU's time included)
-      if (this.lastDrawAt !== undefined) {
-        const interval = now - this.lastDrawAt;
-        // a whole frame's cost: the interval, or a strip's times the strips (at full resolution only)
-        if (this.drawnScale === 1 && this.drawnStrips === strips) this.wholeFrameMs = interval * strips;
-        if (this.budget.frameDone(strips > 1 ? this.wholeFrameMs : interval, now)) this.dirty = true;
-      }
+      this.learnCost(now);
+      // the scale moves once per whole frame (mid-frame, a new size would restart its strips)
+      if (complete && this.cost.msPerPixel > 0 && this.budget.frameDone(this.cost.frameMs(scene?.width ?? this.canvas.width, scene?.height ?? this.canvas.height), now)) this.dirty = true;
       this.drawnStrips = strips;
       this.lastDrawAt = now;
       const sig = JSON.stringify(this.compositor.errors);

@@ -40,9 +40,10 @@ export interface CompositorScene extends ReferenceScene {
    */
   output?: { width: number; height: number };
   /**
-   * Set while the page is idle but a whole frame costs several frame budgets: draw it in this many
-   * strips, one per call, offscreen (one set of uniforms for all of them), and show it when whole;
-   * the canvas keeps the last whole image meanwhile, and an input waits for one strip, not a frame.
+   * Set while a whole frame (at the size it renders at) costs more than the frame budget allows one
+   * submission: draw it in this many strips, one per call, offscreen (one set of uniforms for all of
+   * them), and show it when whole; the canvas keeps the last whole image meanwhile, and an input
+   * waits for one strip, not a frame.
    */
   strips?: number;
 }
@@ -67,6 +68,11 @@ export class Compositor {
   private reference: ReferenceView | undefined;
   /** The scene the last draw() showed (its size, strips): what the frame loop reads back. */
   drawn: CompositorScene | undefined;
+  /**
+   * Pixels the last draw() shaded with a technique's program (a strip's, both halves of a split,
+   * both images of the difference view); 0 where its cost does not scale with them (the reference).
+   */
+  shaded = 0;
 
   constructor(private readonly deps: CompositorDeps) {}
 
@@ -101,6 +107,7 @@ export class Compositor {
     this.drawn = scene;
     const { width: w, height: h, params } = scene;
     this.errors = [];
+    this.shaded = 0;
     if (referenceMode(params)) return this.referenceView().draw(scene);
     this.reference?.leave();
     const info = programs.current?.info;
@@ -123,9 +130,10 @@ export class Compositor {
       return true;
     };
     if (!b) {
-      if (!out && (scene.strips ?? 1) > 1) return this.drawStrip(call, scene);
+      if ((scene.strips ?? 1) > 1) return this.drawStrip(call, scene);
       this.strip = undefined;
       drawer.draw(call, target);
+      this.shaded = w * h;
       return done();
     }
     this.strip = undefined;
@@ -138,6 +146,7 @@ export class Compositor {
       this.b.ensure(w, h);
       drawer.draw(call, this.a.framebuffer);
       drawer.draw(callB, this.b.framebuffer);
+      this.shaded = 2 * w * h;
       this.diff ??= this.deps.createDiff();
       this.diff.draw(this.a.texture, this.b.texture, Number(params.gain ?? 8), w, h);
       return true;
@@ -145,24 +154,31 @@ export class Compositor {
     const x = Math.round(Math.min(1, Math.max(0, this.split)) * w);
     drawer.draw(call, target, [0, 0, x, h]);
     drawer.draw(callB, target, [x, 0, w - x, h]);
+    this.shaded = w * h;
     return done();
   }
 
-  /** The next strip of a frame drawn in strips (top to bottom); true when the frame is whole and shown. */
+  /**
+   * The next strip of a frame drawn in strips (top to bottom); true when the frame is whole and
+   * shown. A frame in strips is finished with the uniforms of its first strip: a parameter or the
+   * time changing meanwhile does not restart it (a slider dragged on every event would otherwise
+   * never show a frame); the next frame takes the new values. A new program, size or texture set
+   * does restart it. Below full resolution it is built in the corner of the scaled-up target.
+   */
   private drawStrip(call: DrawCall, scene: CompositorScene): boolean {
-    const { width: w, height: h } = scene;
-    this.whole ??= this.deps.createTarget();
-    const fresh = this.whole.ensure(w, h);
-    // a new program, parameter set or size starts a new frame (time alone does not: it is the
-    // frame's own, taken when its first strip was drawn)
-    const key = JSON.stringify([scene.tech.slug, scene.params, scene.channelGeneration, w, h]);
+    const { width: w, height: h, output: out } = scene;
+    const built = out ? (this.low ??= this.deps.createTarget()) : (this.whole ??= this.deps.createTarget());
+    const fresh = built.ensure(out?.width ?? w, out?.height ?? h);
+    const key = JSON.stringify([scene.tech.slug, scene.channelGeneration, w, h, out?.width, out?.height]);
     if (fresh || !this.strip || this.strip.key !== key || this.strip.call.info !== call.info) this.strip = { call, key, row: h };
     const rows = Math.ceil(h / Math.max(1, scene.strips ?? 1));
     const y = Math.max(0, this.strip.row - rows);
-    this.deps.drawer.draw(this.strip.call, this.whole.framebuffer, [0, y, w, this.strip.row - y]);
+    this.deps.drawer.draw(this.strip.call, built.framebuffer, [0, y, w, this.strip.row - y]);
+    this.shaded = w * (this.strip.row - y);
     this.strip.row = y;
     if (y > 0) return false;
-    this.whole.blitTo(null);
+    if (out) built.blitScaled(w, h, null, out);
+    else built.blitTo(null);
     this.strip = undefined;
     return true;
   }
