@@ -126,6 +126,15 @@ export class App {
     this.mouse = new Mouse(canvas, (d) => this.orbit(d));
     this.pacer = new FramePacer(() => createFence(gl));
     this.gpuClock = new FrameGpuClock(gl);
+    // the canvas's CSS size as layout leaves it: read in a frame, clientWidth would force a layout
+    // of the whole page whenever anything changed (a status line, a typed character): ~1 ms here.
+    // Until the observer first reports (after the first layout), frames read clientWidth.
+    if (typeof ResizeObserver !== 'undefined') {
+      new ResizeObserver((entries) => {
+        const r = entries.at(-1)?.contentRect;
+        if (r) this.box = { width: r.width, height: r.height };
+      }).observe(canvas);
+    }
     this.safeMode = new SafeMode(
       {
         workspace: this.workspace,
@@ -270,7 +279,7 @@ export class App {
    * input waits for one strip, not a frame. Never for a caller waiting for a frame or anything exact.
    */
   private stripCount(width: number, height: number): number {
-    if (this.afterFrame.length > 0 || this.exact > 0) return 1;
+    if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0) return 1;
     return this.cost.strips(width, height, this.budget.budgetMs);
   }
 
@@ -402,6 +411,11 @@ export class App {
   }
 
   /** Drawing-buffer size: fixed by size=WxH, else the canvas's CSS box x devicePixelRatio x res. */
+  /** The canvas's CSS content box, kept by a ResizeObserver (undefined until it reports). */
+  private box: { width: number; height: number } | undefined;
+  /** The drawing buffer was resized (and so cleared) and no whole frame has been drawn since. */
+  private cleared = false;
+
   private resize(): void {
     const c = this.canvas;
     let w: number;
@@ -412,13 +426,17 @@ export class App {
       // the frame budget's scale does not touch the drawing buffer (a resize stalls the GPU
       // process): scene() draws the frame smaller and the compositor scales it up
       const s = (typeof this.params.res === 'number' ? this.params.res : 1) * (window.devicePixelRatio || 1);
-      w = Math.max(1, Math.round(c.clientWidth * s));
-      h = Math.max(1, Math.round(c.clientHeight * s));
+      w = Math.max(1, Math.round((this.box?.width ?? c.clientWidth) * s));
+      h = Math.max(1, Math.round((this.box?.height ?? c.clientHeight) * s));
     }
     if (c.width !== w || c.height !== h) {
       c.width = w;
       c.height = h;
       this.dirty = true;
+      // the canvas is blank now: the next frame is drawn whole (a frame in strips would show
+      // nothing until its last one), at the budget's scale once a first frame has been shown
+      this.cleared = true;
+      if (this.shownVersion >= 0) this.budget.interact(performance.now());
     }
   }
 
@@ -519,6 +537,7 @@ export class App {
       const waiting = this.channels.pending(); // after drawing, which starts any new loads
       this.dirty = !complete; // a progressive reference keeps drawing until it is complete
       if (complete) {
+        this.cleared = false;
         this.shownVersion = this.programs.version;
         if (this.lastShownAt !== undefined && now > this.lastShownAt) {
           const fps = 1000 / (now - this.lastShownAt);

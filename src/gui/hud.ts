@@ -6,10 +6,11 @@ export function startHud(el: HTMLElement, app: App): void {
     const c = app.clock;
     const state = c.paused ? 'paused' : 'running';
     const scale = app.budget.scale < 1 ? ` (${Math.round(app.budget.scale * 100)}% while interacting)` : '';
-    // whole frames shown per second; a slow idle frame is drawn in strips between inputs
+    // whole frames shown per second; a slow frame is drawn in strips, one per animation frame
     const fps = app.shownFps >= 10 ? app.shownFps.toFixed(0) : app.shownFps.toFixed(1);
     const strips = app.drawnStrips > 1 ? ` (in ${app.drawnStrips} strips)` : '';
-    el.textContent = `${state} · t=${c.time.toFixed(2)}s · ${fps} fps${strips} · ${app.canvas.width}×${app.canvas.height}${scale} · ${app.tech.slug}`;
+    const text = `${state} · t=${c.time.toFixed(2)}s · ${fps} fps${strips} · ${app.canvas.width}×${app.canvas.height}${scale} · ${app.tech.slug}`;
+    if (el.textContent !== text) el.textContent = text; // the same text set again would still repaint the page
   };
   update();
   window.setInterval(update, 250);
