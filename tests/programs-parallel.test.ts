@@ -74,6 +74,21 @@ describe('Programs: background compiles', () => {
     expect(gpu.abandoned).toBe(2);
   });
 
+  it('an edit inside a comment compiles nothing, in place or in the background; the source read back is the new one', () => {
+    for (const parallel of [true, false]) {
+      gpu.parallel = parallel;
+      const p = new Programs({} as GL);
+      p.build(tech, src('1.0'));
+      const [v, info] = [p.version, p.current?.info];
+      const commented = new Map([['t.glsl', (src('1.0').get('t.glsl') ?? '').replace('vec4(1.0);', 'vec4(1.0); // typed')]]);
+      expect(p.build(tech, commented)).toBe(false);
+      expect(p.compiling).toBe(false);
+      expect([p.version, p.current?.info]).toEqual([v, info]);
+      expect(p.current?.code).toContain('// typed');
+      expect(p.build(tech, src('0.5'))).toBe(!parallel); // code: compiles
+    }
+  });
+
   it('without the extension every build compiles in place', () => {
     gpu.parallel = false;
     const p = new Programs({} as GL);

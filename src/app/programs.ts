@@ -1,12 +1,14 @@
 // Builds a technique's program from the current sources and keeps the LAST GOOD one: a failed
 // build (missing include, cycle, compile error) only changes `errors`; the previous program keeps
-// rendering. Compiled programs are cached by their exact source so switching back is instant.
+// rendering. Compiled programs are cached by their source without comments (shaders/program-key.ts),
+// so switching back is instant and an edit inside a comment compiles nothing.
 import type { GL } from '../gl/context';
 import { type PendingCompile, type ProgramInfo, abandonCompile, compileDone, compileProgram, deleteProgram, finishCompile, parallelCompile, startCompile } from '../gl/program';
 import { buildFragment } from '../shaders/build';
 import { parseCompileLog } from '../shaders/errors';
 import type { SourceError } from '../shaders/includes';
 import { VERTEX_SHADER } from '../shaders/prelude';
+import { programKey } from '../shaders/program-key';
 import type { Technique } from '../techniques';
 
 const CACHE_SIZE = 16; // A, B, their reference variants, probes, a few recent switches
@@ -155,7 +157,11 @@ export class Programs {
       return false;
     }
     this.errors = [];
-    if (this.current?.code === r.code) return false;
+    if (this.current && programKey(this.current.code) === programKey(r.code)) {
+      // the same program (an edit inside a comment): nothing to swap, the source read back is the new one
+      this.current = { ...this.current, code: r.code };
+      return false;
+    }
     this.current = { info: r.info, slug: tech.slug, code: r.code };
     this.version++;
     return true;
@@ -167,10 +173,10 @@ export class Programs {
    */
   private buildInBackground(tech: Technique, sources: ReadonlyMap<string, string>, opts: CompileOptions): boolean {
     const frag = fragmentOf(tech, sources, opts);
-    if (this.inFlight?.code === frag.code) return false;
+    if (this.inFlight && programKey(this.inFlight.code) === programKey(frag.code)) return false;
     if (this.inFlight) abandonCompile(this.gl, this.inFlight.handle);
     this.inFlight = undefined;
-    const hit = this.cache.get(frag.code);
+    const hit = this.cached(frag.code);
     if (frag.errors.length > 0 || hit) {
       // nothing to wait for: an include error or a program compiled before
       return this.buildNow(tech, sources, opts);
@@ -195,16 +201,21 @@ export class Programs {
     if (!memo) this.memo.set(sources, (memo = new Map()));
     const key = `${tech.slug}\n${tech.file}\n${opts.reference ? 'ref' : ''}\n${opts.instrument ? 'instrumented' : ''}`;
     const seen = memo.get(key);
-    if (seen && (!seen.info || this.cache.get(seen.code)?.info === seen.info)) return seen;
+    if (seen && (!seen.info || this.cached(seen.code)?.info === seen.info)) return seen;
     const out = this.compileUncached(tech, sources, opts);
     memo.set(key, out);
     return out;
   }
 
+  /** The cached program of `code`, found by its programKey (comments do not count). */
+  private cached(code: string): CacheEntry | undefined {
+    return this.cache.get(programKey(code));
+  }
+
   private compileUncached(tech: Technique, sources: ReadonlyMap<string, string>, opts: CompileOptions): Compiled {
     const frag = fragmentOf(tech, sources, opts);
     if (frag.errors.length > 0) return { errors: frag.errors, code: frag.code };
-    const hit = this.cache.get(frag.code);
+    const hit = this.cached(frag.code);
     if (hit) return { info: hit.info, errors: [], code: frag.code };
     const r = compileProgram(this.gl, VERTEX_SHADER, frag.code);
     if (!r.ok) return { errors: compileErrors(r, frag.files, tech), code: frag.code };
@@ -219,12 +230,13 @@ export class Programs {
 
   /** Cache a program; evict the oldest programs nobody uses beyond CACHE_SIZE (all in use: keep them all). */
   private remember(code: string, entry: CacheEntry): void {
-    this.cache.set(code, entry);
+    const own = programKey(code);
+    this.cache.set(own, entry);
     let excess = this.cache.size - CACHE_SIZE;
     if (excess <= 0) return;
     for (const [key, old] of [...this.cache]) {
       if (excess <= 0) break;
-      if (key === code || old.info === this.current?.info || this.isPinned(old.info)) continue; // the caller is about to use `code`
+      if (key === own || old.info === this.current?.info || this.isPinned(old.info)) continue; // the caller is about to use `code`
       this.cache.delete(key);
       deleteProgram(this.gl, old.info);
       this.observe?.({ kind: 'evict', slug: old.slug, reference: old.reference, instrumented: old.instrumented });
