@@ -410,12 +410,12 @@ export class App {
     if (Object.keys(v).length > 0) this.setParams(v);
   }
 
-  /** Drawing-buffer size: fixed by size=WxH, else the canvas's CSS box x devicePixelRatio x res. */
   /** The canvas's CSS content box, kept by a ResizeObserver (undefined until it reports). */
   private box: { width: number; height: number } | undefined;
   /** The drawing buffer was resized (and so cleared) and no whole frame has been drawn since. */
   private cleared = false;
 
+  /** Drawing-buffer size: fixed by size=WxH, else the canvas's CSS box x devicePixelRatio x res. */
   private resize(): void {
     const c = this.canvas;
     let w: number;
