@@ -44,7 +44,8 @@ module.exports = {
       comment: 'An import that resolves to nothing is a typo or a missing dependency.',
       severity: 'error',
       from: { path: '^src/' },
-      to: { couldNotResolve: true },
+      // virtual: modules are served by our own Vite plugins (src/dev-server/shader-sources.ts)
+      to: { couldNotResolve: true, pathNot: '^virtual:' },
     },
   ],
   options: {

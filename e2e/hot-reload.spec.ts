@@ -2,7 +2,7 @@
 // a page reload, keeping time and parameters; a broken save shows file, line and message while the
 // last good frame stays; restoring recovers. This spec rewrites files under shaders/ and puts them
 // back; the config runs it alone, after every other spec.
-import { readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { captureCanvas, expect, meanAbsDiff, openLab, test, typeAtEndOfLine, version } from './fixtures';
 
@@ -28,6 +28,39 @@ function withLineAt(text: string, at: number, line: string): string {
   lines.splice(at - 1, 0, line);
   return lines.join('\n');
 }
+
+test('every shader file comes in one module: a new file joins the page\'s sources, a deleted one leaves, and a reload reads a saved file\'s new text', async ({ page, consoleErrors }) => {
+  test.setTimeout(120_000);
+  const NEW = 'shaders/lib/common/e2e-new-file.glsl';
+  try {
+    await openLab(page, 'technique=triplanar&size=480x270&gui=0');
+    // the page asked for one shader module, not one per file
+    const modules = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name).filter((n) => /\.glsl|shader-sources/.test(n)));
+    expect(modules).toHaveLength(1);
+    expect(modules[0]).toContain('virtual:shader-sources');
+    await page.evaluate(() => {
+      const w = window as unknown as { shaderPaths?: string[][] };
+      w.shaderPaths = [];
+      window.addEventListener('lab:shaders', (e) => w.shaderPaths?.push([...(e as CustomEvent<ReadonlyMap<string, string>>).detail.keys()]));
+    });
+    const last = () => page.evaluate(() => (window as unknown as { shaderPaths: string[][] }).shaderPaths.at(-1) ?? []);
+    writeFileSync(NEW, '// a new file\n');
+    await expect.poll(last, { timeout: 20_000 }).toContain('lib/common/e2e-new-file.glsl');
+    rmSync(NEW);
+    await expect.poll(async () => (await last()).includes('lib/common/e2e-new-file.glsl'), { timeout: 20_000 }).toBe(false);
+    expect((await last()).length, 'the other files stay').toBeGreaterThan(40);
+    // a saved file, then a page load: the module is served with the new text
+    const src = readFileSync(TECH, 'utf8');
+    write(TECH, src.replace(/^(\s*fragColor = [^\n]*;)$/m, '$1\n    // saved before the reload'));
+    await page.waitForTimeout(500);
+    await openLab(page, 'technique=triplanar&size=480x270&gui=0');
+    const text = await page.evaluate(() => window.lab?.source() ?? '');
+    expect(text).toContain('// saved before the reload');
+  } finally {
+    if (existsSync(NEW)) rmSync(NEW);
+  }
+  expect(consoleErrors).toEqual([]);
+});
 
 test('saving shader files hot-swaps the program, keeps state, and reports errors at the right file and line', async ({ page, consoleErrors }) => {
   test.setTimeout(180_000);

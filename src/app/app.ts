@@ -14,7 +14,7 @@ import type { SourceError } from '../shaders/includes';
 import { viewNeedsInstrument } from '../shaders/prelude';
 import { SHADERS_EVENT, lastPush } from '../shaders/sources';
 import { DEFAULT_TECHNIQUE, TECHNIQUES, type Technique, findTechnique } from '../techniques';
-import { Channels } from './channels';
+import { CHANNELS, Channels } from './channels';
 import { Clock } from './clock';
 import { Compositor, type CompositorScene } from './compositor';
 import { type DrawInputs, drawCallFor } from './draw-call';
@@ -40,6 +40,9 @@ export interface AppEvents {
 }
 
 export type { ProgramRun } from './program-run';
+
+/** The longest the first frame waits for its textures before it draws without them (a stuck load). */
+const FIRST_FRAME_TEXTURE_WAIT_MS = 3000;
 
 /** Window event for each program compiled or evicted (detail: ProgramEvent); tests listen to it. */
 export const PROGRAM_EVENT = 'lab:program';
@@ -108,6 +111,8 @@ export class App {
   /** Work under way that needs the full resolution (measurements, references, captures). */
   private exact = 0;
   private firstFrame: (() => void) | undefined;
+  /** When start() ran (performance.now()). */
+  private startedAt = 0;
   readonly ready: Promise<void>;
 
   constructor(
@@ -189,6 +194,7 @@ export class App {
   }
 
   start(): void {
+    this.startedAt = performance.now();
     this.rebuild();
     const loop = (now: number): void => {
       this.frame(now);
@@ -382,6 +388,7 @@ export class App {
 
   rebuild(): void {
     if (this.lost) return;
+    this.prefetchChannels();
     const opts = { instrument: viewNeedsInstrument(this._params.view) };
     this.programs.build(this.tech, this.workspace.sources(), opts);
     if (!this.programs.current) {
@@ -393,6 +400,15 @@ export class App {
     }
     this.invalidate();
     this.events.messages?.();
+  }
+
+  /**
+   * Start loading the textures the parameters name, so they arrive while the program compiles
+   * (otherwise the first draw asks for them, and the first whole frame waits for a draw, the loads,
+   * and a second draw).
+   */
+  private prefetchChannels(): void {
+    for (let i = 0; i < CHANNELS; i++) this.channels.resolve(i, this.params[`ch${i}`] as string | undefined);
   }
 
   /** Drag and wheel: yaw wraps around, pitch and distance stay inside their parameters' ranges. */
@@ -521,6 +537,9 @@ export class App {
       }
       // the GPU is still on the last frame: queue nothing behind it (the frame comes next turn)
       if (!this.pacer.ready(now)) return;
+      // the first frame waits for its textures (loading since rebuild) rather than drawing one
+      // without them first: on a slow GPU that draw costs as much as the frame itself
+      if (this.firstFrame && this.channels.pending() && now - this.startedAt < FIRST_FRAME_TEXTURE_WAIT_MS) return;
       this.learnCost(undefined);
       this.safeMode.beforeDraw();
       const d0 = performance.now();

@@ -12,6 +12,16 @@
 // Why N/2 against N as the noise of the N image: with an error that shrinks at least like 1/N
 // (stratified sampling of edges and of the filter's shape), |R(N/2) - R(N)| >= |R(N) - truth|
 // wherever the convergence is monotone, so it is a conservative floor, at 1/4 of the cost.
+// The rays are averaged as the encoded colours they return, and that is why the reference stays
+// ~3 levels darker than brute force at the horizon (a 64x64 crop there: 37.96 dB against a floor
+// of 49.35): the shading (decode, fog, encode) is not affine in the encoded albedo, so filtering the
+// albedo first is not averaging shaded texels. Tried in session 6 and not kept: averaging the rays
+// in linear light, mips averaged in linear light and a colour filter that splits each footprint into
+// near-square taps averaged in linear light. It removed the bias (mean -0.12 levels, 48.8 dB against
+// a floor of 48.9) but cost 2.5-4x the render time and lowered the N=4 vs N=8 agreement of
+// high-contrast textures (gradients' checker 46.9 dB, voronoi 49.4 away from silhouettes): each
+// ray's filter reaches past its share of the pixel by an amount that scales with the share, which
+// in linear light moves the encoded mean at edges.
 import type { GL } from '../gl/context';
 import type { DrawCall, Drawer } from '../gl/draw';
 import { RenderTarget } from '../gl/targets';

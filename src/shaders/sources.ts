@@ -1,18 +1,12 @@
 // The shipped shader sources, as raw strings keyed by their path under shaders/
-// (e.g. "techniques/triplanar.glsl"). With the dev server, a saved file arrives as its new text
-// (dev-server/shader-push.ts) and a new or deleted one through Vite's HMR re-running this module;
-// either way the new map is announced as a "lab:shaders" window event.
+// (e.g. "techniques/triplanar.glsl"), all in one module (dev-server/shader-sources.ts). With the dev
+// server, a saved file arrives as its new text (dev-server/shader-push.ts) and a new or deleted one
+// through Vite's HMR re-running this module; either way the new map is announced as a "lab:shaders"
+// window event.
+import files from 'virtual:shader-sources';
 import { SHADER_PUSH_EVENT, type ShaderPush } from '../dev-server/routes';
 
-const raw = import.meta.glob('/shaders/**/*.glsl', { query: '?raw', import: 'default', eager: true });
-
-function byPath(mods: Record<string, unknown>): Map<string, string> {
-  const out = new Map<string, string>();
-  for (const [k, v] of Object.entries(mods)) out.set(k.replace(/^\/shaders\//, ''), String(v));
-  return out;
-}
-
-export const shippedSources: ReadonlyMap<string, string> = byPath(raw);
+export const shippedSources: ReadonlyMap<string, string> = new Map(Object.entries(files));
 
 export const SHADERS_EVENT = 'lab:shaders';
 

@@ -1,0 +1,59 @@
+// Every shipped shader file's text in ONE module, `virtual:shader-sources` (default export: path
+// under shaders/ -> text), instead of one `?raw` module per file through import.meta.glob. The page
+// loads its modules unbundled from the dev server, six requests at a time, so each module on the
+// way to the first frame costs a request: the ~60 shader files were 62 of the page's 166 (measured
+// at 120-170 ms from request to response each while the page loads).
+// A saved file reaches a running page through shader-push.ts; Vite invalidates this module then (its
+// files are watch files), so the next page load reads the new text. A new or deleted file reloads
+// the module, and Vite's HMR re-runs src/shaders/sources.ts with the new list. Node-only code.
+import { readFileSync, readdirSync } from 'node:fs';
+import { join, relative } from 'node:path';
+import type { Plugin, ViteDevServer } from 'vite';
+import { inside } from './paths.ts';
+
+export const SHADER_SOURCES_ID = 'virtual:shader-sources';
+const RESOLVED_ID = `\0${SHADER_SOURCES_ID}`;
+
+/** The .glsl files under `root`, sorted, as absolute paths. */
+export function glslFiles(root: string): string[] {
+  const out: string[] = [];
+  const walk = (dir: string): void => {
+    for (const e of readdirSync(dir, { withFileTypes: true })) {
+      const p = join(dir, e.name);
+      if (e.isDirectory()) walk(p);
+      else if (e.name.endsWith('.glsl')) out.push(p);
+    }
+  };
+  walk(root);
+  return out.sort();
+}
+
+/** The module's code: one object literal of every file's text, keyed by its path under `root`. */
+export function shaderSourcesModule(root: string, files: readonly string[]): string {
+  const entries = files.map((f) => [relative(root, f).split('\\').join('/'), readFileSync(f, 'utf8')]);
+  return `export default ${JSON.stringify(Object.fromEntries(entries))};\n`;
+}
+
+export function shaderSources(shadersRoot: string): Plugin {
+  let server: ViteDevServer | undefined;
+  const module = () => server?.moduleGraph.getModuleById(RESOLVED_ID);
+  return {
+    name: 'texture-lab-shader-sources',
+    resolveId: (id) => (id === SHADER_SOURCES_ID ? RESOLVED_ID : undefined),
+    load(id) {
+      if (id !== RESOLVED_ID) return undefined;
+      const files = glslFiles(shadersRoot);
+      for (const f of files) this.addWatchFile(f);
+      return shaderSourcesModule(shadersRoot, files);
+    },
+    configureServer(s) {
+      server = s;
+      const added = (file: string): void => {
+        const m = module();
+        if (m && file.endsWith('.glsl') && inside(shadersRoot, file)) void s.reloadModule(m);
+      };
+      s.watcher.on('add', added);
+      s.watcher.on('unlink', added);
+    },
+  };
+}
