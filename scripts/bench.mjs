@@ -3,7 +3,8 @@
 // for comparison between runs:
 //   - hot reload: shader file written -> first frame drawn with the new program (dev server + HMR),
 //     against compiling, linking and drawing the same source with raw WebGL in the same page;
-//   - navigation -> first complete frame, against raw compile+link+draw plus the texture upload;
+//   - navigation -> first complete frame, from a blank tab and from a running lab, against raw
+//     compile+link+draw plus the texture upload;
 //   - typing in the editor and dragging the k slider: input event -> the frame after it is painted,
 //     default layout (1400x860, editor open), per technique, against the 50 ms target;
 //   - the app's own JS time per frame outside the draw call, against the 0.1 ms target;
@@ -187,14 +188,25 @@ try {
   const raw = await rawCompile(page, RUNS);
 
   if (ONLY.includes('first')) {
-    const firstFrame = [];
+    // two ways in, interleaved: a link opened in a fresh tab (what a new user sees), and a reload
+    // of a running lab, whose new page also waits for the old one to go (its WebGL context, the
+    // frame in flight: ~300 ms here before the new page's HTML is even parsed)
+    const opened = [];
+    const reloaded = [];
+    const firstFrameAt = () => page.evaluate(async () => { await window.lab.ready; return performance.now(); });
     for (let i = 0; i < RUNS; i++) {
+      await page.goto('about:blank');
       await page.goto(base + QUERY + `&t=${i}`);
       await page.waitForFunction(() => window.lab !== undefined);
-      firstFrame.push(await page.evaluate(async () => { await window.lab.ready; return performance.now(); }));
+      opened.push(await firstFrameAt());
+      await page.goto(base + QUERY + `&t=${i}.5`);
+      await page.waitForFunction(() => window.lab !== undefined);
+      reloaded.push(await firstFrameAt());
     }
     const upload = await rawUpload(page, RUNS);
-    figure('navigation -> first complete frame', firstFrame, raw.map((r, i) => r + (upload[i] ?? 0)), 'ms', 'raw compile+draw + upload');
+    const baseline = raw.map((r, i) => r + (upload[i] ?? 0));
+    figure('open in a new tab -> first complete frame', opened, baseline, 'ms', 'raw compile+draw + upload');
+    figure('lab -> lab navigation -> first frame', reloaded, baseline, 'ms', 'raw compile+draw + upload');
   }
 
   if (ONLY.includes('hot')) {
