@@ -262,6 +262,9 @@ try {
   }
 
   if (ONLY.includes('typing')) {
+    // the other page's lab must not draw meanwhile: headless, every page is visible and animates,
+    // and its frames would take the CPU (and the compositor) from the page being typed into
+    await page.goto('about:blank');
     // the default layout a new user sees: editor open, panel, canvas in its column
     const big = await browser.newPage({ viewport: { width: 1400, height: 860 } });
     const slugs = await (async () => {
