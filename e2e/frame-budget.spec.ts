@@ -5,6 +5,7 @@
 import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { expect, openLab, test } from './fixtures';
+import { DEFAULT_BUDGET_MS } from '../src/scene-params';
 
 const FILE = 'techniques/triplanar.glsl';
 /** Triplanar with the scene traced 7 times per pixel: the same image, many times the cost. */
@@ -43,7 +44,7 @@ test('a slow shader renders at a lower scale while dragging and refines when idl
   const slow = await page.evaluate(() => window.lab?.frameStats().frameMs ?? 0);
   const idle = await frameInterval(page, 8);
   console.log(`heavy triplanar at full resolution ${full.w}x${full.h}: ${slow.toFixed(0)} ms per whole frame, drawn in strips: ${idle.toFixed(0)} ms per animation frame`);
-  expect(slow, 'the test shader must be slower than the 33 ms budget to test anything').toBeGreaterThan(66);
+  expect(slow, 'the test shader must be slower than twice the default budget to test anything').toBeGreaterThan(2 * DEFAULT_BUDGET_MS);
   expect(idle, 'idle, the page answers between strips, not once per whole frame').toBeLessThan(slow / 2);
 
   // drag the camera for a while: the scale drops until frames fit the budget

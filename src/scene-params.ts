@@ -101,6 +101,14 @@ export const res: FloatParam = {
   help: 'render resolution relative to the canvas size in device pixels (ignored with size=WxH)',
 };
 
+/**
+ * The default frame budget: under one 60 Hz frame, so a slow GPU leaves the compositor and the page
+ * room between frames. Measured on SwiftShader (2 cores, 1400x860, editor open; npm run bench,
+ * typing section, BENCH_TYPING_QUERY=&budget=N): at 33 ms typing medians were 40-57 ms and five of
+ * eleven techniques above 50; at 12 ms, 34-44 ms.
+ */
+export const DEFAULT_BUDGET_MS = 12;
+
 export const budget: FloatParam = {
   kind: 'float',
   group: 'view',
@@ -109,7 +117,7 @@ export const budget: FloatParam = {
   min: 0,
   max: 500,
   step: 1,
-  default: 33,
+  default: DEFAULT_BUDGET_MS,
   uniform: false,
   help: 'while you type or drag and frames take longer than this, render at a lower resolution (refined to full when idle); 0 = always full resolution',
 };

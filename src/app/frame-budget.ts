@@ -5,6 +5,8 @@
 // Anything that must be exact (size=WxH, lab.set promises, screenshots, measurements, references)
 // asks for full resolution, which the app honours whatever the budget says.
 
+import { DEFAULT_BUDGET_MS } from '../scene-params';
+
 /** Quiet time after the last input before the lab draws at full resolution again. */
 export const IDLE_MS = 300;
 /** The smallest linear render scale: a quarter of the width and height. */
@@ -18,7 +20,7 @@ export class FrameBudget {
   private lastInput = -Infinity;
 
   /** `budgetMs`: the frame time to stay under while interacting; 0 turns the budget off. */
-  constructor(public budgetMs = 33) {}
+  constructor(public budgetMs = DEFAULT_BUDGET_MS) {}
 
   /**
    * An input event at time `now` (ms). The first of a burst starts at the scale the last frame time
