@@ -21,7 +21,10 @@
 // a floor of 48.9) but cost 2.5-4x the render time and lowered the N=4 vs N=8 agreement of
 // high-contrast textures (gradients' checker 46.9 dB, voronoi 49.4 away from silhouettes): each
 // ray's filter reaches past its share of the pixel by an amount that scales with the share, which
-// in linear light moves the encoded mean at edges.
+// in linear light moves the encoded mean at edges. Also tried and not kept: tracing a pixel again
+// with up to 4x finer rays where a fetch's footprint covered more than 2 texels (the fetches record
+// it): triplanar's N=4 vs N=8 agreement rose to 54.2 dB and the horizon crop came to 43.5 dB from
+// brute force (floor 48.7), but the reference took 111 s instead of ~10 s at 480x270.
 import type { GL } from '../gl/context';
 import type { DrawCall, Drawer } from '../gl/draw';
 import { RenderTarget } from '../gl/targets';
