@@ -44,6 +44,13 @@ export type { ProgramRun } from './program-run';
 /** The longest the first frame waits for its textures before it draws without them (a stuck load). */
 const FIRST_FRAME_TEXTURE_WAIT_MS = 3000;
 
+/**
+ * While nobody interacts, a frame in strips takes strips of about this many ms (or the budget, if
+ * larger): no input is waiting on them, and fewer, larger strips finish a whole frame sooner (a hot
+ * reload's first frame, an animation at full resolution). An input that comes waits for at most one.
+ */
+const IDLE_STRIP_MS = 33;
+
 /** Window event for each program compiled or evicted (detail: ProgramEvent); tests listen to it. */
 export const PROGRAM_EVENT = 'lab:program';
 
@@ -286,7 +293,10 @@ export class App {
    */
   private stripCount(width: number, height: number): number {
     if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0) return 1;
-    return this.cost.strips(width, height, this.budget.budgetMs);
+    const budget = this.budget.budgetMs;
+    if (budget <= 0) return 1;
+    const per = this.budget.interacting(performance.now()) ? budget : Math.max(budget, IDLE_STRIP_MS);
+    return this.cost.strips(width, height, per);
   }
 
   /**
