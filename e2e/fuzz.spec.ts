@@ -15,7 +15,7 @@ import { parseShadertoy } from '../src/shadertoy/import';
 import { TECHNIQUES, findTechnique } from '../src/techniques';
 import { type FileCase, TINY_TEXTURED, imageCases, importCases, rawShareFragment, shareCases, urlCases } from '../tests/fuzz/cases';
 import { MARKUP, rng } from '../tests/fuzz/gen';
-import { shippedFromDisk } from '../tests/disk-sources';
+import { shaderTexts } from '../src/dev-server/shader-sources';
 import { expect, openLab, test } from './fixtures';
 
 const Q = 'technique=triplanar&t=1&size=160x90&gui=0';
@@ -122,7 +122,7 @@ test('fuzzed URLs, loaded for real, give the state the parser gives and show eve
 
 test('fuzzed share links: a damaged one says so and leaves the view as it was; none breaks the page', async ({ page, consoleErrors }) => {
   test.setTimeout(120_000);
-  const shipped = shippedFromDisk();
+  const shipped = shaderTexts('shaders');
   const triplanar = findTechnique('triplanar');
   if (!triplanar) throw new Error('no triplanar');
   const used = new Set(resolveIncludes(triplanar.file, (p) => shipped.get(p), 1).files);

@@ -11,9 +11,9 @@ import { resolveIncludes } from '../src/shaders/includes';
 import { MAIN, MAIN_REFERENCE, buildPrelude } from '../src/shaders/prelude';
 import { exportShadertoy } from '../src/shadertoy/export';
 import { TECHNIQUES, type Technique } from '../src/techniques';
-import { shippedFromDisk } from './disk-sources';
+import { shaderTexts } from '../src/dev-server/shader-sources';
 
-const SOURCES = shippedFromDisk();
+const SOURCES = shaderTexts('shaders');
 const stripComments = (s: string): string => s.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm, '');
 
 interface Unit {

@@ -4,9 +4,9 @@ import { describe, expect, it } from 'vitest';
 import { defaults } from '../src/params';
 import { SHADERTOY_SAMPLER, exportShadertoy, samplerNote } from '../src/shadertoy/export';
 import { TECHNIQUES } from '../src/techniques';
-import { shippedFromDisk } from './disk-sources';
+import { shaderTexts } from '../src/dev-server/shader-sources';
 
-const sources = shippedFromDisk();
+const sources = shaderTexts('shaders');
 const lookup = (p: string) => sources.get(p);
 const header = (code: string): string[] => code.split('\n').filter((l, i, all) => l.startsWith('//') && all.slice(0, i).every((x) => x.startsWith('//')));
 

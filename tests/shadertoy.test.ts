@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { exportShadertoy, inlineSources } from '../src/shadertoy/export';
 import { parseShadertoy } from '../src/shadertoy/import';
-import { shippedFromDisk } from './disk-sources';
+import { shaderTexts } from '../src/dev-server/shader-sources';
 import { TECHNIQUES } from '../src/techniques';
 import { defaults } from '../src/params';
 
-const sources = shippedFromDisk();
+const sources = shaderTexts('shaders');
 const lookup = (p: string) => sources.get(p);
 
 describe('Shadertoy export', () => {

@@ -11,7 +11,7 @@ import { join, relative } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
 import { inside } from './paths.ts';
 
-export const SHADER_SOURCES_ID = 'virtual:shader-sources';
+const SHADER_SOURCES_ID = 'virtual:shader-sources';
 const RESOLVED_ID = `\0${SHADER_SOURCES_ID}`;
 
 /** The .glsl files under `root`, sorted, as absolute paths. */
@@ -28,10 +28,9 @@ export function glslFiles(root: string): string[] {
   return out.sort();
 }
 
-/** The module's code: one object literal of every file's text, keyed by its path under `root`. */
-export function shaderSourcesModule(root: string, files: readonly string[]): string {
-  const entries = files.map((f) => [relative(root, f).split('\\').join('/'), readFileSync(f, 'utf8')]);
-  return `export default ${JSON.stringify(Object.fromEntries(entries))};\n`;
+/** Every file's text keyed by its path under `root`, as src/shaders/sources.ts keys them (unit tests read the shipped files with it too). */
+export function shaderTexts(root: string, files: readonly string[] = glslFiles(root)): Map<string, string> {
+  return new Map(files.map((f) => [relative(root, f).split('\\').join('/'), readFileSync(f, 'utf8')]));
 }
 
 export function shaderSources(shadersRoot: string): Plugin {
@@ -44,7 +43,7 @@ export function shaderSources(shadersRoot: string): Plugin {
       if (id !== RESOLVED_ID) return undefined;
       const files = glslFiles(shadersRoot);
       for (const f of files) this.addWatchFile(f);
-      return shaderSourcesModule(shadersRoot, files);
+      return `export default ${JSON.stringify(Object.fromEntries(shaderTexts(shadersRoot, files)))};\n`;
     },
     configureServer(s) {
       server = s;
