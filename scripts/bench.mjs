@@ -47,7 +47,8 @@ function figure(name, value, baseline, unit = 'ms', baselineName = '') {
   const b = typeof baseline === 'number' ? spread([baseline]) : spread(baseline);
   const ratio = v.median / b.median;
   figures.push({ name, unit, value: v, baseline: { name: baselineName, ...b }, ratio });
-  const f = (s) => (s.n > 1 ? `${s.median.toFixed(1)} ${unit} (min ${s.min.toFixed(1)}, p95 ${s.p95.toFixed(1)}, n=${s.n})` : `${s.median.toFixed(unit === 'ms' ? 3 : 3)} ${unit}`);
+  const d = Math.abs(v.median) < 1 ? 3 : 1; // sub-millisecond figures (the app's JS per frame) keep their digits
+  const f = (s) => (s.n > 1 ? `${s.median.toFixed(d)} ${unit} (min ${s.min.toFixed(d)}, p95 ${s.p95.toFixed(d)}, n=${s.n})` : `${s.median.toFixed(3)} ${unit}`);
   console.log(`${name.padEnd(44)} ${f(v).padEnd(40)} vs ${baselineName.padEnd(30)} ${f(b).padEnd(36)} ratio ${ratio.toFixed(2)}`);
 }
 
@@ -252,13 +253,26 @@ try {
   }
 
   if (ONLY.includes('cpu')) {
-    await page.goto(base + QUERY);
-    await page.evaluate(() => window.lab.ready);
-    await page.evaluate(() => window.lab.set({ paused: false }));
-    await page.waitForTimeout(4000);
-    const cpu = await page.evaluate(() => window.lab.frameStats());
-    figure('app JS per frame outside the draw, p95', cpu.p95Ms, 0.1, 'ms', 'target');
-    figure('app JS per frame outside the draw, median', cpu.medianMs, 0.1, 'ms', 'target');
+    // performance.now() is coarsened to 0.1 ms (plus jitter) unless the page is cross-origin
+    // isolated: the lab's document is served here with COOP/COEP, so the clock ticks in 5 us
+    const isolated = await browser.newPage({ viewport: { width: 800, height: 500 } });
+    await isolated.route((u) => u.pathname === '/', async (route) => {
+      const r = await route.fetch();
+      await route.fulfill({ response: r, headers: { ...r.headers(), 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' } });
+    });
+    await page.goto('about:blank'); // no other lab draws meanwhile
+    const runs = [];
+    for (let i = 0; i < 3; i++) {
+      await isolated.goto(base + QUERY);
+      await isolated.evaluate(() => window.lab.ready);
+      await isolated.evaluate(() => window.lab.set({ paused: false }));
+      await isolated.waitForTimeout(4000);
+      runs.push(await isolated.evaluate(() => ({ isolated: crossOriginIsolated, ...window.lab.frameStats() })));
+    }
+    if (!runs.every((r) => r.isolated)) console.log('  (the page was not cross-origin isolated: times are coarsened to 0.1 ms)');
+    figure('app JS per frame outside the draw, p95', runs.map((r) => r.p95Ms), 0.1, 'ms', 'target');
+    figure('app JS per frame outside the draw, median', runs.map((r) => r.medianMs), 0.1, 'ms', 'target');
+    await isolated.close();
   }
 
   if (ONLY.includes('typing')) {

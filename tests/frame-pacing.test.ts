@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { FramePacer, MAX_WAIT_MS } from '../src/app/frame-pacing';
+import { FrameGpuClock } from '../src/gl/frame-clock';
 
 function fences() {
   const made: { done: boolean; disposed: boolean }[] = [];
@@ -41,5 +42,66 @@ describe('FramePacer', () => {
     p.clear();
     expect(made[0]!.disposed).toBe(true);
     expect(p.ready(1)).toBe(true);
+  });
+});
+
+/** A WebGL2 context with EXT_disjoint_timer_query_webgl2 whose query results arrive when told. */
+function timerGl() {
+  const available = new Set<object>();
+  const calls: string[] = [];
+  const ext = { TIME_ELAPSED_EXT: 1, GPU_DISJOINT_EXT: 2 };
+  const gl = {
+    QUERY_RESULT_AVAILABLE: 3,
+    QUERY_RESULT: 4,
+    getExtension: () => ext,
+    isContextLost: () => false,
+    createQuery: () => ({}),
+    beginQuery: () => calls.push('begin'),
+    endQuery: () => calls.push('end'),
+    deleteQuery: () => calls.push('delete'),
+    flush: () => calls.push('flush'),
+    getParameter: () => false,
+    getQueryParameter: (q: object, p: number) => (p === 3 ? available.has(q) : 5e6),
+    fenceSync: () => calls.push('fenceSync'),
+  };
+  return { gl: gl as unknown as ConstructorParameters<typeof FrameGpuClock>[0], available, calls };
+}
+
+describe('FrameGpuClock as the frame fence', () => {
+  it("a timed frame's query is its fence: signaled when its time has come back, which poll() still hands out", () => {
+    const { gl, available, calls } = timerGl();
+    const clock = new FrameGpuClock(gl);
+    clock.begin();
+    clock.end(100);
+    const fence = clock.frameFence();
+    expect(fence).toBeDefined();
+    expect(calls).toEqual(['begin', 'end', 'flush']); // flushed like createFence, no sync object
+    expect(clock.frameFence(), 'one fence per ended frame').toBeUndefined();
+    expect(fence?.signaled()).toBe(false);
+    // the GPU finishes the frame
+    const q = (clock as unknown as { pending: { query: object }[] }).pending[0]?.query;
+    if (q) available.add(q);
+    expect(fence?.signaled()).toBe(true);
+    expect(clock.poll()).toEqual([{ tag: 100, ms: 5 }]);
+    expect(clock.poll()).toEqual([]);
+  });
+  it('drives the pacer: the next frame waits for the query, not for a sync object', () => {
+    const { gl, available, calls } = timerGl();
+    const clock = new FrameGpuClock(gl);
+    const pacer = new FramePacer(() => clock.frameFence() ?? { signaled: () => true, dispose: () => {} });
+    clock.begin();
+    clock.end(1);
+    pacer.drawn(0);
+    expect(pacer.ready(16)).toBe(false);
+    const q = (clock as unknown as { pending: { query: object }[] }).pending[0]?.query;
+    if (q) available.add(q);
+    expect(pacer.ready(32)).toBe(true);
+    expect(calls).not.toContain('fenceSync');
+  });
+  it('an untimed frame (no query begun) has no query fence: the caller makes a sync object', () => {
+    const { gl } = timerGl();
+    const clock = new FrameGpuClock(gl);
+    clock.end(1);
+    expect(clock.frameFence()).toBeUndefined();
   });
 });

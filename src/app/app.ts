@@ -51,6 +51,13 @@ const FIRST_FRAME_TEXTURE_WAIT_MS = 3000;
  */
 const IDLE_STRIP_MS = 33;
 
+/**
+ * The first whole frame of a new program (a hot reload, an edit that compiled) while nobody
+ * interacts takes strips of about this many ms: each strip waits for its own animation frame, and
+ * whoever saved is waiting for exactly this frame. An input that comes meanwhile waits for one strip.
+ */
+const NEW_PROGRAM_STRIP_MS = 150;
+
 /** Window event for each program compiled or evicted (detail: ProgramEvent); tests listen to it. */
 export const PROGRAM_EVENT = 'lab:program';
 
@@ -136,8 +143,9 @@ export class App {
     this._compositor = this.newCompositor();
     this.samplers = new SamplerCache(gl);
     this.mouse = new Mouse(canvas, (d) => this.orbit(d));
-    this.pacer = new FramePacer(() => createFence(gl));
     this.gpuClock = new FrameGpuClock(gl);
+    // a timed frame's query is its fence; an untimed one gets a sync object
+    this.pacer = new FramePacer(() => this.gpuClock.frameFence() ?? createFence(gl));
     // the canvas's CSS size as layout leaves it: read in a frame, clientWidth would force a layout
     // of the whole page whenever anything changed (a status line, a typed character): ~1 ms here.
     // Until the observer first reports (after the first layout), frames read clientWidth.
@@ -279,7 +287,8 @@ export class App {
    */
   private learnCost(now: number | undefined): void {
     if (this.gpuClock.available) {
-      for (const r of this.gpuClock.poll()) this.cost.gpu(r.ms, r.tag);
+      // once a frame, before it is laid out: results that arrive meanwhile wait for the next one
+      if (now === undefined) for (const r of this.gpuClock.poll()) this.cost.gpu(r.ms, r.tag);
     } else if (now !== undefined) {
       if (this.lastDrawAt !== undefined) this.cost.interval(now - this.lastDrawAt, this.lastShaded, this.drawnStrips > 1);
       this.lastShaded = this.compositor.shaded;
@@ -295,8 +304,9 @@ export class App {
     if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0) return 1;
     const budget = this.budget.budgetMs;
     if (budget <= 0) return 1;
-    const per = this.budget.interacting(performance.now()) ? budget : Math.max(budget, IDLE_STRIP_MS);
-    return this.cost.strips(width, height, per);
+    if (this.budget.interacting(performance.now())) return this.cost.strips(width, height, budget);
+    const fresh = this.shownVersion !== this.programs.version;
+    return this.cost.strips(width, height, Math.max(budget, fresh ? NEW_PROGRAM_STRIP_MS : IDLE_STRIP_MS));
   }
 
   /**
@@ -560,8 +570,9 @@ export class App {
       const scene = this.compositor.drawn;
       this.drawnScale = (scene?.width ?? this.canvas.width) / Math.max(1, this.canvas.width);
       const strips = scene?.strips ?? 1;
-      drawMs = performance.now() - d0;
+      // the pacer's fence flushes the frame's commands to the GPU: part of submitting the draw
       this.pacer.drawn(now);
+      drawMs = performance.now() - d0;
       this.safeMode.afterDraw();
       const waiting = this.channels.pending(); // after drawing, which starts any new loads
       this.dirty = !complete; // a progressive reference keeps drawing until it is complete
@@ -579,7 +590,8 @@ export class App {
       if (complete && this.cost.msPerPixel > 0 && this.budget.frameDone(this.cost.frameMs(scene?.width ?? this.canvas.width, scene?.height ?? this.canvas.height), now)) this.dirty = true;
       this.drawnStrips = strips;
       this.lastDrawAt = now;
-      const sig = JSON.stringify(this.compositor.errors);
+      const errs = this.compositor.errors;
+      const sig = errs.length === 0 ? '[]' : JSON.stringify(errs);
       if (sig !== this.compositorErrors) {
         this.compositorErrors = sig;
         this.events.messages?.();

@@ -98,9 +98,10 @@ export interface Lab {
   drawState(slug?: string): { source: string; uniforms: Record<string, number | number[]>; channels: { unit: number; texture: string }[] };
   /** The assembled fragment source of the running program (prelude, inlined includes, main). */
   source(): string;
-  /** The app's JS time per frame outside the draw call, over the last frames (ms). */
-  /** App JS per frame outside the draw, and the frame budget's current render scale (1 = full). */
   /**
+   * `medianMs`, `p95Ms`: the app's JS time per animation frame outside the draw, over the last 240
+   * (ms); the draw is laying out and submitting the frame: uniforms, draw calls, the pacer's fence
+   * and its flush. `scale`: the frame budget's current render scale (1 = full).
    * `drawnScale`: the render scale of the last frame drawn (`scale` is the one the next frame gets);
    * `strips`: how many animation frames the last whole frame was drawn over (idle, slow frames);
    * `frameMs`: what a whole frame costs; `shownVersion`: the program version (programVersion()) of

@@ -2,7 +2,10 @@
 // around a frame's draws, read back a few frames later when the result is available. Without the
 // extension (or while the context is lost) it measures nothing and the caller falls back to wall
 // time. Frames whose results arrive in a disjoint period (clock change, context switch) are dropped.
+// The query also tells when the GPU is through the frame: frameFence() makes it the frame pacer's
+// fence, so a timed frame needs no sync object of its own (one GL object and its calls less a frame).
 import type { GL } from './context';
+import type { Fence } from './fence';
 
 type TimerExt = { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number };
 
@@ -12,7 +15,11 @@ const MAX_PENDING = 8;
 export class FrameGpuClock {
   private readonly ext: TimerExt | null;
   private readonly pending: { query: WebGLQuery; tag: number }[] = [];
+  /** Results read from the GPU that poll() has not handed out yet. */
+  private readonly arrived: { tag: number; ms: number }[] = [];
   private open: WebGLQuery | undefined;
+  /** The query of the frame ended last, until frameFence() takes it. */
+  private ended: { query: WebGLQuery; tag: number } | undefined;
 
   constructor(private readonly gl: GL) {
     this.ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerExt | null;
@@ -39,32 +46,58 @@ export class FrameGpuClock {
     if (!ext || !open) return;
     gl.endQuery(ext.TIME_ELAPSED_EXT);
     this.open = undefined;
-    this.pending.push({ query: open, tag });
+    this.ended = { query: open, tag };
+    this.pending.push(this.ended);
+  }
+
+  /**
+   * A fence on the frame ended last, from its query (undefined if that frame was not timed): it
+   * signals once the query's result has come back. Flushes, like createFence, so the GPU gets the
+   * frame now rather than at the end of the task.
+   */
+  frameFence(): Fence | undefined {
+    const entry = this.ended;
+    this.ended = undefined;
+    if (!entry) return undefined;
+    this.gl.flush();
+    return {
+      signaled: () => {
+        if (this.pending.includes(entry)) this.collect();
+        return !this.pending.includes(entry);
+      },
+      dispose: () => {},
+    };
   }
 
   /** Times (ms) of the frames whose results have arrived since the last call, oldest first. */
   poll(): { tag: number; ms: number }[] {
+    this.collect();
+    return this.arrived.splice(0);
+  }
+
+  /** Read the results that have come back (in order: a later query is never done before an earlier one). */
+  private collect(): void {
     const { gl, ext } = this;
-    if (!ext || this.pending.length === 0) return [];
+    if (!ext || this.pending.length === 0) return;
     if (gl.isContextLost()) {
       this.pending.length = 0;
-      return [];
+      return;
     }
     const disjoint = Boolean(gl.getParameter(ext.GPU_DISJOINT_EXT));
-    const out: { tag: number; ms: number }[] = [];
     while (this.pending.length > 0) {
       const p = this.pending[0];
       if (!p || !gl.getQueryParameter(p.query, gl.QUERY_RESULT_AVAILABLE)) break;
       this.pending.shift();
-      if (!disjoint) out.push({ tag: p.tag, ms: Number(gl.getQueryParameter(p.query, gl.QUERY_RESULT)) / 1e6 });
+      if (!disjoint) this.arrived.push({ tag: p.tag, ms: Number(gl.getQueryParameter(p.query, gl.QUERY_RESULT)) / 1e6 });
       gl.deleteQuery(p.query);
     }
-    return out;
   }
 
   /** Forget every query (context lost or restored: they mean nothing). */
   clear(): void {
     this.open = undefined;
+    this.ended = undefined;
     this.pending.length = 0;
+    this.arrived.length = 0;
   }
 }
