@@ -194,7 +194,16 @@ try {
     // frame in flight: ~300 ms here before the new page's HTML is even parsed)
     const opened = [];
     const reloaded = [];
-    const firstFrameAt = () => page.evaluate(async () => { await window.lab.ready; return performance.now(); });
+    // lab.ready settles when the first frame is submitted; a 1-pixel read of the canvas waits until
+    // the GPU is through it (the baseline's draw ends the same way), so the old page is idle too
+    // when the next navigation starts
+    const firstFrameAt = () =>
+      page.evaluate(async () => {
+        await window.lab.ready;
+        const gl = document.getElementById('view').getContext('webgl2');
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        return performance.now();
+      });
     for (let i = 0; i < RUNS; i++) {
       await page.goto('about:blank');
       await page.goto(base + QUERY + `&t=${i}`);
