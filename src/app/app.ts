@@ -51,13 +51,6 @@ const FIRST_FRAME_TEXTURE_WAIT_MS = 3000;
  */
 const IDLE_STRIP_MS = 33;
 
-/**
- * The first whole frame of a new program (a hot reload, an edit that compiled) while nobody
- * interacts takes strips of about this many ms: each strip waits for its own animation frame, and
- * whoever saved is waiting for exactly this frame. An input that comes meanwhile waits for one strip.
- */
-const NEW_PROGRAM_STRIP_MS = 150;
-
 /** Window event for each program compiled or evicted (detail: ProgramEvent); tests listen to it. */
 export const PROGRAM_EVENT = 'lab:program';
 
@@ -304,9 +297,8 @@ export class App {
     if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0) return 1;
     const budget = this.budget.budgetMs;
     if (budget <= 0) return 1;
-    if (this.budget.interacting(performance.now())) return this.cost.strips(width, height, budget);
-    const fresh = this.shownVersion !== this.programs.version;
-    return this.cost.strips(width, height, Math.max(budget, fresh ? NEW_PROGRAM_STRIP_MS : IDLE_STRIP_MS));
+    const per = this.budget.interacting(performance.now()) ? budget : Math.max(budget, IDLE_STRIP_MS);
+    return this.cost.strips(width, height, per);
   }
 
   /**
