@@ -23,7 +23,8 @@
 // BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
 // BENCH_DRAWS (default 7) draws per program and round in the instrument section; BENCH_REF_RUNS
 // (default 2) repeats of the reference section; BENCH_PORT the server port; BENCH_TYPING_QUERY
-// more URL parameters for the typing pages (e.g. &budget=20).
+// more URL parameters for the typing pages (e.g. &budget=20); BENCH_LATENCY_SAMPLES (default 40)
+// inputs per typing and slider figure.
 import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
@@ -38,6 +39,8 @@ const FILE = 'shaders/techniques/triplanar.glsl';
 const QUERY = '?technique=triplanar&size=480x270&gui=0';
 const OUT = process.env.BENCH_JSON ?? 'bench.json';
 
+// inputs per typing/slider figure: with 16 the p95 was the largest sample; with 40 it is the 39th
+const LATENCY_SAMPLES = Number(process.env.BENCH_LATENCY_SAMPLES ?? 40);
 const p95 = (xs) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(0.95 * xs.length))];
 const spread = (xs) => ({ median: median(xs), min: Math.min(...xs), max: Math.max(...xs), p95: p95(xs), n: xs.length });
 const figures = [];
@@ -304,7 +307,7 @@ try {
       await big.setContent(`<textarea id=t style="width:400px;height:300px"></textarea>${withCanvas ? `<canvas id=c width=${canvasSize[0]} height=${canvasSize[1]}></canvas>` : ''}`);
       if (withCanvas) await big.evaluate(() => { const gl = document.getElementById('c').getContext('webgl2'); const f = () => { gl.clearColor(Math.random(), 0.3, 0.3, 1); gl.clear(gl.COLOR_BUFFER_BIT); requestAnimationFrame(f); }; requestAnimationFrame(f); });
       await big.locator('#t').click();
-      const floor = await inputLatency(big, () => big.keyboard.type('x'), 16);
+      const floor = await inputLatency(big, () => big.keyboard.type('x'), LATENCY_SAMPLES);
       figure(`typing floor: bare page${withCanvas ? ` + ${canvasSize.join('x')} canvas` : ''}`, floor, 50, 'ms', 'target (p95 target 100)');
     }
     for (const slug of slugs) {
@@ -315,14 +318,14 @@ try {
       await big.locator('#editor .cm-content').click();
       await big.keyboard.press('Control+End');
       await big.keyboard.type('\n// ', { delay: 20 });
-      const typing = await inputLatency(big, () => big.keyboard.type('x'), 16);
+      const typing = await inputLatency(big, () => big.keyboard.type('x'), LATENCY_SAMPLES);
       const k = big.locator('#panel .lil-slider, #panel .slider').first();
       const box = await k.boundingBox();
       const slider = box
         ? await inputLatency(big, async (i) => {
             await big.mouse.move(box.x + box.width * (0.2 + 0.03 * (i % 20)), box.y + box.height / 2);
             if (i === 0) await big.mouse.down();
-          }, 17).then((xs) => xs.slice(1)) // the first move only grabs the slider
+          }, LATENCY_SAMPLES + 1).then((xs) => xs.slice(1)) // the first move only grabs the slider
         : [];
       await big.mouse.up();
       figure(`typing, keydown -> painted: ${slug}`, typing, 50, 'ms', 'target (p95 target 100)');
