@@ -48,6 +48,7 @@ describe('FramePacer', () => {
 /** A WebGL2 context with EXT_disjoint_timer_query_webgl2 whose query results arrive when told. */
 function timerGl() {
   const available = new Set<object>();
+  const made: object[] = [];
   const calls: string[] = [];
   const ext = { TIME_ELAPSED_EXT: 1, GPU_DISJOINT_EXT: 2 };
   const gl = {
@@ -55,7 +56,11 @@ function timerGl() {
     QUERY_RESULT: 4,
     getExtension: () => ext,
     isContextLost: () => false,
-    createQuery: () => ({}),
+    createQuery: () => {
+      const q = {};
+      made.push(q);
+      return q;
+    },
     beginQuery: () => calls.push('begin'),
     endQuery: () => calls.push('end'),
     deleteQuery: () => calls.push('delete'),
@@ -64,12 +69,14 @@ function timerGl() {
     getQueryParameter: (q: object, p: number) => (p === 3 ? available.has(q) : 5e6),
     fenceSync: () => calls.push('fenceSync'),
   };
-  return { gl: gl as unknown as ConstructorParameters<typeof FrameGpuClock>[0], available, calls };
+  /** The GPU finishes the i-th query's frame. */
+  const finish = (i: number): void => void available.add(made[i] ?? {});
+  return { gl: gl as unknown as ConstructorParameters<typeof FrameGpuClock>[0], finish, calls };
 }
 
 describe('FrameGpuClock as the frame fence', () => {
   it("a timed frame's query is its fence: signaled when its time has come back, which poll() still hands out", () => {
-    const { gl, available, calls } = timerGl();
+    const { gl, finish, calls } = timerGl();
     const clock = new FrameGpuClock(gl);
     clock.begin();
     clock.end(100);
@@ -78,23 +85,20 @@ describe('FrameGpuClock as the frame fence', () => {
     expect(calls).toEqual(['begin', 'end', 'flush']); // flushed like createFence, no sync object
     expect(clock.frameFence(), 'one fence per ended frame').toBeUndefined();
     expect(fence?.signaled()).toBe(false);
-    // the GPU finishes the frame
-    const q = (clock as unknown as { pending: { query: object }[] }).pending[0]?.query;
-    if (q) available.add(q);
+    finish(0);
     expect(fence?.signaled()).toBe(true);
     expect(clock.poll()).toEqual([{ tag: 100, ms: 5 }]);
     expect(clock.poll()).toEqual([]);
   });
   it('drives the pacer: the next frame waits for the query, not for a sync object', () => {
-    const { gl, available, calls } = timerGl();
+    const { gl, finish, calls } = timerGl();
     const clock = new FrameGpuClock(gl);
     const pacer = new FramePacer(() => clock.frameFence() ?? { signaled: () => true, dispose: () => {} });
     clock.begin();
     clock.end(1);
     pacer.drawn(0);
     expect(pacer.ready(16)).toBe(false);
-    const q = (clock as unknown as { pending: { query: object }[] }).pending[0]?.query;
-    if (q) available.add(q);
+    finish(0);
     expect(pacer.ready(32)).toBe(true);
     expect(calls).not.toContain('fenceSync');
   });
