@@ -4,7 +4,7 @@
 // back; the config runs it alone, after every other spec.
 import { existsSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { captureCanvas, expect, meanAbsDiff, openLab, test, typeAtEndOfLine, version } from './fixtures';
+import { captureCanvas, expect, meanAbsDiff, openLab, test, typeAtEndOfLine, version, waitForLab } from './fixtures';
 
 const TECH = 'shaders/techniques/triplanar.glsl';
 const LIB = 'shaders/lib/sample/triplanar.glsl';
@@ -59,6 +59,34 @@ test('every shader file comes in one module: a new file joins the page\'s source
   } finally {
     if (existsSync(NEW)) rmSync(NEW);
   }
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the app comes as one bundled module; a TypeScript save rebuilds it and reloads the page, one that does not build keeps the page and says why', async ({ page, consoleErrors }) => {
+  test.setTimeout(120_000);
+  const MAIN = 'src/main.ts';
+  await openLab(page, 'technique=triplanar&size=480x270&gui=0');
+  const scripts = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname).filter((p) => /\.(ts|js)$/.test(p)));
+  expect(scripts).toContain('/@lab/main.js');
+  // from src/ only the kept module (the shader sources, with their HMR) and what it imports
+  expect(scripts.filter((p) => p.startsWith('/src/')).sort()).toEqual(['/src/dev-server/routes.ts', '/src/shaders/sources.ts']);
+  const mark = () => page.evaluate(() => (window as unknown as { marker?: number }).marker);
+  await page.evaluate(() => {
+    (window as unknown as { marker: number }).marker = 7; // gone if the page reloads
+  });
+  const src = readFileSync(MAIN, 'utf8');
+  // a save that does not build: the page stays (no reload), Vite's overlay names the file
+  write(MAIN, `${src}\nconst = ;\n`);
+  await expect(page.locator('vite-error-overlay')).toBeAttached({ timeout: 20_000 });
+  expect(await page.locator('vite-error-overlay').evaluate((e) => e.shadowRoot?.textContent ?? '')).toContain('main.ts');
+  expect(await mark()).toBe(7);
+  // a save that builds: a new bundle and a reload that runs it
+  const rebuilt = page.waitForEvent('console', { predicate: (m) => m.text() === 'e2e: bundle rebuilt', timeout: 30_000 });
+  write(MAIN, `${src}\nconsole.debug('e2e: bundle rebuilt');\n`);
+  await rebuilt;
+  await waitForLab(page);
+  expect(await mark()).toBeUndefined();
+  expect(await errors(page)).toEqual([]);
   expect(consoleErrors).toEqual([]);
 });
 
