@@ -9,17 +9,25 @@ const ROOT = fileURLToPath(new URL('..', import.meta.url));
 describe('bundleApp', () => {
   it('bundles the app with its libraries into one module and keeps the shader sources a URL import', async () => {
     const b = await bundleApp(ROOT, '/base/');
-    const imports = [...b.code.matchAll(/^import .* from "([^"]+)";$/gm)].map((m) => m[1]);
+    const main = b.served.get(APP_BUNDLE_URL)?.body ?? '';
+    const imports = [...main.matchAll(/^import .* from "([^"]+)";$/gm)].map((m) => m[1]);
     expect(imports).toEqual(['/src/shaders/sources.ts']);
-    expect(b.code).not.toMatch(/import\.meta\.env/);
-    expect(b.code).toContain('`/base/textures/${name}.png`'); // BASE_URL, where channels.ts finds the textures
-    expect(b.code).toContain(`//# sourceMappingURL=${APP_BUNDLE_URL}.map`);
+    expect(main).not.toMatch(/import\.meta\.env/);
+    expect(main).toContain('`/base/textures/${name}.png`'); // BASE_URL, where channels.ts finds the textures
+    expect(main.trimEnd().endsWith(`//# sourceMappingURL=${APP_BUNDLE_URL}.map`)).toBe(true);
     const rel = [...b.files].map((f) => f.slice(ROOT.length).replaceAll('\\', '/'));
     expect(rel).toEqual(expect.arrayContaining(['src/main.ts', 'src/app/app.ts', 'src/gl/context.ts', 'src/dev-server/routes.ts']));
     expect(rel).not.toContain('src/shaders/sources.ts');
     expect(rel.some((f) => f.includes('node_modules/twgl.js'))).toBe(true);
-    const map = JSON.parse(b.map) as { sources: string[] };
-    expect(map.sources.some((s) => s.endsWith('src/app/app.ts'))).toBe(true);
+    const map = JSON.parse(b.served.get(`${APP_BUNDLE_URL}.map`)?.body ?? '{}') as { sources?: string[] };
+    expect(map.sources?.some((s) => s.endsWith('src/app/app.ts'))).toBe(true);
+    // the lazy imports stay lazy: chunks beside main.js that it names, each served with its map
+    const chunks = [...b.served.keys()].filter((k) => k.endsWith('.js') && k !== APP_BUNDLE_URL);
+    expect(chunks.length).toBeGreaterThan(0);
+    for (const c of chunks) {
+      expect(main).toContain(`./${c.slice('/@lab/'.length)}`);
+      expect(b.served.has(`${c}.map`)).toBe(true);
+    }
   }, 30_000);
 });
 
@@ -29,7 +37,7 @@ describe('withBundleScript', () => {
       expect(withBundleScript(`<body><script type="module" src="${src}"></script></body>`)).toBe(`<body><script type="module" src="${APP_BUNDLE_URL}"></script></body>`);
     }
   });
-  it('says so when index.html has no entry script', () => {
-    expect(() => withBundleScript('<script type="module" src="/src/mainXts"></script>')).toThrow(/no script \/src\/main\.ts/);
+  it('leaves pages without the entry script as they are', () => {
+    for (const html of ['<script type="module" src="/src/mainXts"></script>', '<script type="module" src="./bare-render.ts"></script>']) expect(withBundleScript(html)).toBe(html);
   });
 });

@@ -1,4 +1,5 @@
-// The dev server sends the app as ONE bundled module instead of ~110 modules one request each.
+// The dev server sends the app as ONE bundled module instead of ~110 modules one request each
+// (plus the chunks of its lazy imports, such as the recorder's muxer, loaded when first used).
 // Unbundled, the page's first frame waited on module loading alone for ~285 ms (111 requests, six
 // at a time; about 0.75x of the raw compile + draw + upload the first frame is judged against,
 // issue #15). Vite's own bundled dev mode (experimental.bundledDev) is not an option: it skips the
@@ -14,20 +15,21 @@
 // overlay and keeps the page. LAB_DEV_BUNDLE=0 turns the bundle off (Vite's per-module serving and
 // HMR). Node-only code, loaded by vite.config.ts.
 import { dirname, join, resolve } from 'node:path';
-import type { OutputChunk, RolldownPlugin } from 'rolldown';
+import type { RolldownPlugin } from 'rolldown';
 import { rolldown } from 'rolldown';
 import type { Plugin, ViteDevServer } from 'vite';
 
-/** Where the page loads the bundle from. */
-export const APP_BUNDLE_URL = '/@lab/main.js';
+/** Where the page loads the bundle from; its lazy chunks lie beside it. */
+const BUNDLE_DIR = '/@lab/';
+export const APP_BUNDLE_URL = `${BUNDLE_DIR}main.js`;
 /** The entry the page's index.html names. */
 const ENTRY_URL = '/src/main.ts';
 /** Modules that stay Vite's (by path under the root), imported by the bundle as URLs. */
 const KEPT = ['src/shaders/sources.ts'];
 
-interface Built {
-  code: string;
-  map: string;
+export interface Built {
+  /** Served files by URL path: the entry, the lazy chunks and a source map of each. */
+  served: Map<string, { type: string; body: string }>;
   /** Absolute paths of the modules in the bundle (a save of one rebuilds). */
   files: Set<string>;
 }
@@ -36,7 +38,7 @@ interface Built {
 const failureModule = (message: string): string =>
   `const m = ${JSON.stringify(`The app bundle did not build:\n${message}`)};\nconsole.error(m);\nconst f = document.getElementById('fatal');\nif (f) { f.hidden = false; f.textContent = m; }\n`;
 
-/** The app from src/main.ts as one ES module (with its source map), the kept modules left as URLs. */
+/** The app from src/main.ts as ES modules (entry main.js, lazy chunks, source maps), the kept modules left as URLs. */
 export async function bundleApp(root: string, base = '/'): Promise<Built> {
   const kept = new Map(KEPT.map((p) => [resolve(root, p), `/${p}`]));
   const keep: RolldownPlugin = {
@@ -45,11 +47,12 @@ export async function bundleApp(root: string, base = '/'): Promise<Built> {
       if (!importer || !source.startsWith('.')) return null;
       const r = await this.resolve(source, importer, { skipSelf: true });
       const url = r ? kept.get(r.id) : kept.get(resolve(dirname(importer), source));
+      // 'absolute': imported by exactly this URL (not made relative to the output)
       return url ? { id: url, external: 'absolute' } : null;
     },
   };
   const b = await rolldown({
-    input: join(root, ENTRY_URL),
+    input: { main: join(root, ENTRY_URL) },
     cwd: root,
     platform: 'browser',
     plugins: [keep],
@@ -57,20 +60,29 @@ export async function bundleApp(root: string, base = '/'): Promise<Built> {
     logLevel: 'warn',
   });
   try {
-    const out = await b.generate({ format: 'esm', sourcemap: 'hidden' });
-    const chunk = out.output.find((o): o is OutputChunk => o.type === 'chunk' && o.isEntry);
-    if (!chunk) throw new Error('no entry chunk');
-    return { code: `${chunk.code}\n//# sourceMappingURL=${APP_BUNDLE_URL}.map\n`, map: chunk.map?.toString() ?? '', files: new Set(chunk.moduleIds.filter((id) => !id.startsWith('\0'))) };
+    const out = await b.generate({ format: 'esm', sourcemap: 'hidden', entryFileNames: '[name].js', chunkFileNames: '[name]-[hash].js' });
+    const served = new Map<string, { type: string; body: string }>();
+    const files = new Set<string>();
+    for (const o of out.output) {
+      if (o.type !== 'chunk') continue;
+      const url = `${BUNDLE_DIR}${o.fileName}`;
+      served.set(url, { type: 'text/javascript', body: `${o.code}\n//# sourceMappingURL=${url}.map\n` });
+      served.set(`${url}.map`, { type: 'application/json', body: o.map?.toString() ?? '{}' });
+      for (const id of o.moduleIds) if (!id.startsWith('\0')) files.add(id);
+    }
+    if (!served.has(APP_BUNDLE_URL)) throw new Error('the bundle has no main.js');
+    return { served, files };
   } finally {
     await b.close();
   }
 }
 
-/** index.html with its entry script pointing at the bundle (Vite may have stamped it: /src/main.ts?t=...). */
+/**
+ * A page with the app's entry script pointing at the bundle instead (Vite may have stamped it:
+ * /src/main.ts?t=...); other pages (the tests' bare page) as they are.
+ */
 export function withBundleScript(html: string): string {
-  const out = html.replace(new RegExp(`src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"`), `src="${APP_BUNDLE_URL}"`);
-  if (out === html) throw new Error(`app-bundle: index.html has no script ${ENTRY_URL}`);
-  return out;
+  return html.replace(new RegExp(`src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"`), `src="${APP_BUNDLE_URL}"`);
 }
 
 export function appBundle(root: string): Plugin {
@@ -97,17 +109,14 @@ export function appBundle(root: string): Plugin {
       server = s;
       void rebuild(); // at start: the first page load finds it ready
       s.middlewares.use((req, res, next) => {
-        const path = req.url?.split('?')[0];
-        if (path !== APP_BUNDLE_URL && path !== `${APP_BUNDLE_URL}.map`) return next();
+        const path = req.url?.split('?')[0] ?? '';
+        if (!path.startsWith(BUNDLE_DIR)) return next();
         void (built ?? rebuild()).then((r) => {
+          const f = r instanceof Error ? (path === APP_BUNDLE_URL ? { type: 'text/javascript', body: failureModule(r.message) } : undefined) : r.served.get(path);
+          if (!f) return next();
           res.setHeader('Cache-Control', 'no-cache');
-          if (path.endsWith('.map')) {
-            res.setHeader('Content-Type', 'application/json');
-            res.end(r instanceof Error ? '{}' : r.map);
-            return;
-          }
-          res.setHeader('Content-Type', 'text/javascript');
-          res.end(r instanceof Error ? failureModule(r.message) : r.code);
+          res.setHeader('Content-Type', f.type);
+          res.end(f.body);
         });
       });
     },

@@ -1,8 +1,7 @@
 // Every shipped shader file's text in ONE module, `virtual:shader-sources` (default export: path
-// under shaders/ -> text), instead of one `?raw` module per file through import.meta.glob. The page
-// loads its modules unbundled from the dev server, six requests at a time, so each module on the
-// way to the first frame costs a request: the ~60 shader files were 62 of the page's 166 (measured
-// at 120-170 ms from request to response each while the page loads).
+// under shaders/ -> text), instead of one `?raw` module per file through import.meta.glob: the ~60
+// shader files were 62 of the page's 166 module requests (120-170 ms each while the page loads).
+// The rest of the app now comes bundled too (app-bundle.ts); this module stays Vite's for its HMR.
 // A saved file reaches a running page through shader-push.ts; Vite invalidates this module then (its
 // files are watch files), so the next page load reads the new text. A new or deleted file reloads
 // the module, and Vite's HMR re-runs src/shaders/sources.ts with the new list. Node-only code.
