@@ -17,7 +17,7 @@ const ROOT = fileURLToPath(new URL('.', import.meta.url));
 const SHADERS = fileURLToPath(new URL('./shaders', import.meta.url));
 
 export default defineConfig({
-  plugins: [appBundle(ROOT), shaderSources(SHADERS), saveEndpoint(SHADERS), lateSaveGuard(SHADERS), shaderPush(SHADERS), cspMeta()],
+  plugins: [appBundle(ROOT), shaderSources(SHADERS), saveEndpoint(SHADERS), lateSaveGuard(SHADERS, fileURLToPath(new URL('./src', import.meta.url))), shaderPush(SHADERS), cspMeta()],
   server: { port: 5173 },
   preview: { headers: { 'Content-Security-Policy': CSP_HEADER } },
   build: { target: 'es2022' },

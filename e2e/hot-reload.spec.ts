@@ -87,6 +87,13 @@ test('the app comes as one bundled module; a TypeScript save rebuilds it and rel
   await waitForLab(page);
   expect(await mark()).toBeUndefined();
   expect(await errors(page)).toEqual([]);
+  // put main.ts back here and wait for that rebuild's reload, so it cannot reach the next test
+  await page.evaluate(() => {
+    (window as unknown as { marker: number }).marker = 8;
+  });
+  restoreAll();
+  await expect.poll(mark, { timeout: 30_000 }).toBeUndefined();
+  await waitForLab(page);
   expect(consoleErrors).toEqual([]);
 });
 

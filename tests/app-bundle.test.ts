@@ -2,7 +2,7 @@
 // modules that must stay Vite's (the shader sources and their HMR) imported by URL.
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { APP_BUNDLE_URL, bundleApp, withBundleScript } from '../src/dev-server/app-bundle';
+import { APP_BUNDLE_URL, type Built, BundleBuilds, bundleApp, withBundleScript } from '../src/dev-server/app-bundle';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 
@@ -39,5 +39,55 @@ describe('withBundleScript', () => {
   });
   it('leaves pages without the entry script as they are', () => {
     for (const html of ['<script type="module" src="/src/mainXts"></script>', '<script type="module" src="./bare-render.ts"></script>']) expect(withBundleScript(html)).toBe(html);
+  });
+});
+
+/** A build function whose calls finish when the test says, with a result or an error. */
+function controlledBuilds() {
+  const calls: { finish: (r: Built | Error) => void }[] = [];
+  const build = () =>
+    new Promise<Built>((ok, fail) => calls.push({ finish: (r) => (r instanceof Error ? fail(r) : ok(r)) }));
+  const built = (name: string): Built => ({ served: new Map([[APP_BUNDLE_URL, { type: 'text/javascript', body: name }]]), files: new Set([`/repo/src/${name}.ts`]) });
+  return { calls, build, built };
+}
+const tick = () => new Promise((r) => setTimeout(r, 0));
+
+describe('BundleBuilds', () => {
+  it('builds one at a time: saves during a build share one more build, and the newest result is served', async () => {
+    const { calls, build, built } = controlledBuilds();
+    const b = new BundleBuilds(build);
+    const first = b.request();
+    const second = b.request();
+    const third = b.request();
+    expect(second).toBe(third); // a burst of saves: one queued build
+    expect(calls).toHaveLength(1);
+    calls[0]?.finish(built('a'));
+    expect(await first).toMatchObject({ files: new Set(['/repo/src/a.ts']) });
+    await tick();
+    expect(calls).toHaveLength(2); // the queued one starts when the first is done
+    const served = b.current();
+    calls[1]?.finish(built('b'));
+    expect(await second).toBe(await served);
+    expect(b.latest).toBe(await second);
+  });
+  it('after a failed build serves the error as latest, keeps the last good build, and rebuilds on any script under src/', async () => {
+    const { calls, build, built } = controlledBuilds();
+    const b = new BundleBuilds(build);
+    const good = b.request();
+    calls[0]?.finish(built('a'));
+    await good;
+    const bad = b.request();
+    calls[1]?.finish(new Error('Unexpected token'));
+    expect(await bad).toBeInstanceOf(Error);
+    expect(b.latest).toBeInstanceOf(Error);
+    expect(b.lastGood?.files.has('/repo/src/a.ts')).toBe(true);
+    expect(BundleBuilds.wants(b, '/repo/src/a.ts', '/repo/src')).toBe(true);
+    expect(BundleBuilds.wants(b, '/repo/src/new-module.ts', '/repo/src')).toBe(true); // a file the failed build never reached
+    expect(BundleBuilds.wants(b, '/repo/shaders/x.glsl', '/repo/src')).toBe(false);
+    expect(BundleBuilds.wants(b, '/repo/docs/report.md', '/repo/src')).toBe(false);
+    const again = b.request();
+    calls[2]?.finish(built('c'));
+    expect(await again).toBe(b.latest);
+    expect(b.lastGood).toBe(b.latest);
   });
 });

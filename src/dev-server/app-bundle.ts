@@ -13,11 +13,15 @@
 // A save of a TypeScript file the bundle holds rebuilds the bundle and reloads the page (the app's
 // state lives in the URL and in local storage); a save that does not build shows Vite's error
 // overlay and keeps the page. LAB_DEV_BUNDLE=0 turns the bundle off (Vite's per-module serving and
-// HMR). Node-only code, loaded by vite.config.ts.
+// HMR). Builds run one at a time (BundleBuilds); a second save inside the watcher's 50 ms window
+// is caught by the late-save guard, which watches src/ too. Written for the config's base '/':
+// the bundle imports the kept modules at /src/... and Vite's define/alias settings do not reach it.
+// Node-only code, loaded by vite.config.ts.
 import { dirname, join, resolve } from 'node:path';
 import type { RolldownPlugin } from 'rolldown';
 import { rolldown } from 'rolldown';
-import type { Plugin, ViteDevServer } from 'vite';
+import { type Plugin, type ViteDevServer, normalizePath } from 'vite';
+import { inside } from './paths.ts';
 
 /** Where the page loads the bundle from; its lazy chunks lie beside it. */
 const BUNDLE_DIR = '/@lab/';
@@ -68,7 +72,7 @@ export async function bundleApp(root: string, base = '/'): Promise<Built> {
       const url = `${BUNDLE_DIR}${o.fileName}`;
       served.set(url, { type: 'text/javascript', body: `${o.code}\n//# sourceMappingURL=${url}.map\n` });
       served.set(`${url}.map`, { type: 'application/json', body: o.map?.toString() ?? '{}' });
-      for (const id of o.moduleIds) if (!id.startsWith('\0')) files.add(id);
+      for (const id of o.moduleIds) if (!id.startsWith('\0')) files.add(normalizePath(id));
     }
     if (!served.has(APP_BUNDLE_URL)) throw new Error('the bundle has no main.js');
     return { served, files };
@@ -85,48 +89,97 @@ export function withBundleScript(html: string): string {
   return html.replace(new RegExp(`src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"`), `src="${APP_BUNDLE_URL}"`);
 }
 
+/**
+ * Builds one at a time: a save during a build queues one more build (saves in a burst share it), and
+ * only the newest result is served and announced. While the newest build failed, the page keeps the
+ * last good build's lazy chunks.
+ */
+export class BundleBuilds {
+  private running: Promise<Built | Error> | undefined;
+  private queued: Promise<Built | Error> | undefined;
+  latest: Built | Error | undefined;
+  lastGood: Built | undefined;
+
+  constructor(private readonly build: () => Promise<Built>) {}
+
+  /** The newest build: the one queued, running, or done. */
+  current(): Promise<Built | Error> {
+    return this.queued ?? this.running ?? Promise.resolve(this.latest ?? new Error('not built yet'));
+  }
+
+  /** Ask for a build of what is on disk now; resolves with it (or with a newer one's result). */
+  request(): Promise<Built | Error> {
+    if (this.queued) return this.queued;
+    const start = (): Promise<Built | Error> => {
+      const b = this.build().then(
+        (r) => ((this.lastGood = r), r),
+        (e: unknown) => (e instanceof Error ? e : new Error(String(e))),
+      );
+      this.running = b.then((r) => {
+        this.latest = r;
+        this.running = undefined;
+        return r;
+      });
+      return this.running;
+    };
+    if (!this.running) return start();
+    const next = this.running.then(() => {
+      this.queued = undefined;
+      return start();
+    });
+    this.queued = next;
+    return next;
+  }
+
+  /** Whether a saved file rebuilds: one the last good bundle holds, or any script under src/ (new imports, a build that failed before reaching it). */
+  static wants(b: BundleBuilds, file: string, srcRoot: string): boolean {
+    const f = normalizePath(file);
+    return b.lastGood?.files.has(f) === true || (/\.(ts|js|mjs)$/.test(f) && inside(srcRoot, f));
+  }
+}
+
 export function appBundle(root: string): Plugin {
   const off = process.env.LAB_DEV_BUNDLE === '0';
-  let built: Promise<Built | Error> | undefined;
-  let files = new Set<string>();
-  let server: ViteDevServer | undefined;
-  const rebuild = (): Promise<Built | Error> => {
-    const b = bundleApp(root, server?.config.base ?? '/').then(
-      (r) => {
-        files = r.files;
-        return r;
-      },
-      (e: unknown) => (e instanceof Error ? e : new Error(String(e))),
-    );
-    built = b;
-    return b;
-  };
+  const src = normalizePath(join(root, 'src'));
+  let base = '/';
+  const builds = new BundleBuilds(() => bundleApp(root, base));
   return {
     name: 'texture-lab-app-bundle',
     apply: 'serve',
     configureServer(s) {
       if (off) return;
-      server = s;
-      void rebuild(); // at start: the first page load finds it ready
+      base = s.config.base;
+      void builds.request(); // at start: the first page load finds it ready
       s.middlewares.use((req, res, next) => {
         const path = req.url?.split('?')[0] ?? '';
         if (!path.startsWith(BUNDLE_DIR)) return next();
-        void (built ?? rebuild()).then((r) => {
-          const f = r instanceof Error ? (path === APP_BUNDLE_URL ? { type: 'text/javascript', body: failureModule(r.message) } : undefined) : r.served.get(path);
+        void builds.current().then((r) => {
+          // after a failed build: main.js says why; the page already running keeps its lazy chunks
+          const f = r instanceof Error && path === APP_BUNDLE_URL ? { type: 'text/javascript', body: failureModule(r.message) } : (r instanceof Error ? builds.lastGood : r)?.served.get(path);
           if (!f) return next();
           res.setHeader('Cache-Control', 'no-cache');
           res.setHeader('Content-Type', f.type);
           res.end(f.body);
         });
       });
+      // a new or deleted module: Vite reports only changes to hot-update hooks
+      const touched = (file: string): void => {
+        if (BundleBuilds.wants(builds, file, src)) void builds.request().then((r) => r === builds.latest && announce(s, r));
+      };
+      s.watcher.on('add', touched);
+      s.watcher.on('unlink', touched);
     },
     transformIndexHtml: (html) => (off ? html : withBundleScript(html)),
     async handleHotUpdate({ file, server: s }) {
-      if (off || !files.has(file)) return undefined;
-      const r = await rebuild();
-      // a save that does not build keeps the page (and its unsaved work) and shows why
-      s.ws.send(r instanceof Error ? { type: 'error', err: { message: `app bundle: ${r.message}`, stack: '' } } : { type: 'full-reload' });
+      if (off || !BundleBuilds.wants(builds, file, src)) return undefined;
+      const r = await builds.request();
+      if (r === builds.latest) announce(s, r); // a newer build announces itself
       return [];
     },
   };
+}
+
+/** Tell the pages: reload for a good build; a build that failed keeps the page (and its unsaved work) and shows why. */
+function announce(s: ViteDevServer, r: Built | Error): void {
+  s.ws.send(r instanceof Error ? { type: 'error', err: { message: `app bundle: ${r.message}`, stack: '' } } : { type: 'full-reload' });
 }

@@ -1,8 +1,9 @@
 // Dev-server guard against lost saves. The file watcher (chokidar, inside Vite) reports a file's
 // "change" at most once per 50 ms and DROPS the changes that follow inside that window: an editor
 // that writes twice in quick succession (format on save, a save right after an undo) would leave
-// the page on the first version. After every reported change under shaders/ this looks at the file
+// the page on the first version. After every reported change under shaders/ (and src/) this looks at the file
 // again once the window has passed and, if its content moved on, reports the change once more.
+// The same guard watches src/, whose saves rebuild the app bundle (app-bundle.ts).
 // Node-only code, loaded by vite.config.ts.
 import { readFileSync } from 'node:fs';
 import type { Plugin } from 'vite';
@@ -51,13 +52,14 @@ export function recheckLateSaves(watcher: ChangeSource, root: string, delayMs = 
   };
 }
 
-export function lateSaveGuard(shadersRoot: string): Plugin {
+/** The guard over each of `roots` (shaders/ for the shader push, src/ for the app bundle's rebuild). */
+export function lateSaveGuard(...roots: string[]): Plugin {
   return {
     name: 'texture-lab-late-save',
     apply: 'serve',
     configureServer(server) {
-      const cancel = recheckLateSaves(server.watcher, shadersRoot);
-      server.httpServer?.once('close', cancel);
+      const cancels = roots.map((r) => recheckLateSaves(server.watcher, r));
+      server.httpServer?.once('close', () => cancels.forEach((c) => c()));
     },
   };
 }
