@@ -15,9 +15,10 @@ import { shaderSources } from './src/dev-server/shader-sources.ts';
 // Content-Security-Policy (no inline script, no eval; see src/dev-server/csp.ts); preview sends it too.
 const ROOT = fileURLToPath(new URL('.', import.meta.url));
 const SHADERS = fileURLToPath(new URL('./shaders', import.meta.url));
+const SRC = fileURLToPath(new URL('./src', import.meta.url));
 
 export default defineConfig({
-  plugins: [appBundle(ROOT), shaderSources(SHADERS), saveEndpoint(SHADERS), lateSaveGuard(SHADERS, fileURLToPath(new URL('./src', import.meta.url))), shaderPush(SHADERS), cspMeta()],
+  plugins: [appBundle(ROOT), shaderSources(SHADERS), saveEndpoint(SHADERS), lateSaveGuard(SHADERS, SRC), shaderPush(SHADERS), cspMeta()],
   server: { port: 5173 },
   preview: { headers: { 'Content-Security-Policy': CSP_HEADER } },
   build: { target: 'es2022' },

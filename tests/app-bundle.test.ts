@@ -81,10 +81,10 @@ describe('BundleBuilds', () => {
     expect(await bad).toBeInstanceOf(Error);
     expect(b.latest).toBeInstanceOf(Error);
     expect(b.lastGood?.files.has('/repo/src/a.ts')).toBe(true);
-    expect(BundleBuilds.wants(b, '/repo/src/a.ts', '/repo/src')).toBe(true);
-    expect(BundleBuilds.wants(b, '/repo/src/new-module.ts', '/repo/src')).toBe(true); // a file the failed build never reached
-    expect(BundleBuilds.wants(b, '/repo/shaders/x.glsl', '/repo/src')).toBe(false);
-    expect(BundleBuilds.wants(b, '/repo/docs/report.md', '/repo/src')).toBe(false);
+    expect(b.wants('/repo/src/a.ts', '/repo/src')).toBe(true);
+    expect(b.wants('/repo/src/new-module.ts', '/repo/src')).toBe(true); // a file the failed build never reached
+    expect(b.wants('/repo/shaders/x.glsl', '/repo/src')).toBe(false);
+    expect(b.wants('/repo/docs/report.md', '/repo/src')).toBe(false);
     const again = b.request();
     calls[2]?.finish(built('c'));
     expect(await again).toBe(b.latest);

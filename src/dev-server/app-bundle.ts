@@ -18,8 +18,7 @@
 // the bundle imports the kept modules at /src/... and Vite's define/alias settings do not reach it.
 // Node-only code, loaded by vite.config.ts.
 import { dirname, join, resolve } from 'node:path';
-import type { RolldownPlugin } from 'rolldown';
-import { rolldown } from 'rolldown';
+import { type RolldownPlugin, rolldown } from 'rolldown';
 import { type Plugin, type ViteDevServer, normalizePath } from 'vite';
 import { inside } from './paths.ts';
 
@@ -132,9 +131,15 @@ export class BundleBuilds {
   }
 
   /** Whether a saved file rebuilds: one the last good bundle holds, or any script under src/ (new imports, a build that failed before reaching it). */
-  static wants(b: BundleBuilds, file: string, srcRoot: string): boolean {
+  wants(file: string, srcRoot: string): boolean {
     const f = normalizePath(file);
-    return b.lastGood?.files.has(f) === true || (/\.(ts|js|mjs)$/.test(f) && inside(srcRoot, f));
+    return this.lastGood?.files.has(f) === true || (/\.(ts|js|mjs)$/.test(f) && inside(srcRoot, f));
+  }
+
+  /** The served file at `path`: after a failed build main.js says why, and the page already running keeps its lazy chunks. */
+  file(r: Built | Error, path: string): { type: string; body: string } | undefined {
+    if (!(r instanceof Error)) return r.served.get(path);
+    return path === APP_BUNDLE_URL ? { type: 'text/javascript', body: failureModule(r.message) } : this.lastGood?.served.get(path);
   }
 }
 
@@ -143,6 +148,12 @@ export function appBundle(root: string): Plugin {
   const src = normalizePath(join(root, 'src'));
   let base = '/';
   const builds = new BundleBuilds(() => bundleApp(root, base));
+  /** Build, then tell the pages (a newer build tells them itself): reload for a good build; one that failed keeps the page (and its unsaved work) and shows why. */
+  const rebuild = async (s: ViteDevServer): Promise<void> => {
+    const r = await builds.request();
+    if (r !== builds.latest) return;
+    s.ws.send(r instanceof Error ? { type: 'error', err: { message: `app bundle: ${r.message}`, stack: '' } } : { type: 'full-reload' });
+  };
   return {
     name: 'texture-lab-app-bundle',
     apply: 'serve',
@@ -154,8 +165,7 @@ export function appBundle(root: string): Plugin {
         const path = req.url?.split('?')[0] ?? '';
         if (!path.startsWith(BUNDLE_DIR)) return next();
         void builds.current().then((r) => {
-          // after a failed build: main.js says why; the page already running keeps its lazy chunks
-          const f = r instanceof Error && path === APP_BUNDLE_URL ? { type: 'text/javascript', body: failureModule(r.message) } : (r instanceof Error ? builds.lastGood : r)?.served.get(path);
+          const f = builds.file(r, path);
           if (!f) return next();
           res.setHeader('Cache-Control', 'no-cache');
           res.setHeader('Content-Type', f.type);
@@ -164,22 +174,16 @@ export function appBundle(root: string): Plugin {
       });
       // a new or deleted module: Vite reports only changes to hot-update hooks
       const touched = (file: string): void => {
-        if (BundleBuilds.wants(builds, file, src)) void builds.request().then((r) => r === builds.latest && announce(s, r));
+        if (builds.wants(file, src)) void rebuild(s);
       };
       s.watcher.on('add', touched);
       s.watcher.on('unlink', touched);
     },
     transformIndexHtml: (html) => (off ? html : withBundleScript(html)),
     async handleHotUpdate({ file, server: s }) {
-      if (off || !BundleBuilds.wants(builds, file, src)) return undefined;
-      const r = await builds.request();
-      if (r === builds.latest) announce(s, r); // a newer build announces itself
+      if (off || !builds.wants(file, src)) return undefined;
+      await rebuild(s);
       return [];
     },
   };
-}
-
-/** Tell the pages: reload for a good build; a build that failed keeps the page (and its unsaved work) and shows why. */
-function announce(s: ViteDevServer, r: Built | Error): void {
-  s.ws.send(r instanceof Error ? { type: 'error', err: { message: `app bundle: ${r.message}`, stack: '' } } : { type: 'full-reload' });
 }
