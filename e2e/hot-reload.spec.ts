@@ -29,7 +29,7 @@ function withLineAt(text: string, at: number, line: string): string {
   return lines.join('\n');
 }
 
-test('every shader file comes in one module: a new file joins the page\'s sources, a deleted one leaves, and a reload reads a saved file\'s new text', async ({ page, consoleErrors }) => {
+test('every shader file comes in one module: a new file joins the page\'s sources, a deleted one leaves (twice, with no page reload), and a reload reads a saved file\'s new text', async ({ page, consoleErrors }) => {
   test.setTimeout(120_000);
   const NEW = 'shaders/lib/common/e2e-new-file.glsl';
   try {
@@ -49,6 +49,11 @@ test('every shader file comes in one module: a new file joins the page\'s source
     rmSync(NEW);
     await expect.poll(async () => (await last()).includes('lib/common/e2e-new-file.glsl'), { timeout: 20_000 }).toBe(false);
     expect((await last()).length, 'the other files stay').toBeGreaterThan(40);
+    // the same file again: it joins again, without a page reload (the listener above would be gone)
+    writeFileSync(NEW, '// the new file again\n');
+    await expect.poll(last, { timeout: 20_000 }).toContain('lib/common/e2e-new-file.glsl');
+    rmSync(NEW);
+    await expect.poll(async () => (await last()).includes('lib/common/e2e-new-file.glsl'), { timeout: 20_000 }).toBe(false);
     // a saved file, then a page load: the module is served with the new text
     const src = readFileSync(TECH, 'utf8');
     write(TECH, src.replace(/^(\s*fragColor = [^\n]*;)$/m, '$1\n    // saved before the reload'));

@@ -2,7 +2,7 @@
 // modules that must stay Vite's (the shader sources and their HMR) imported by URL.
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { APP_BUNDLE_URL, type Built, BundleBuilds, bundleApp, withBundleScript } from '../src/dev-server/app-bundle';
+import { APP_BUNDLE_URL, type Built, BundleBuilds, appBundle, bundleApp, withBundleScript } from '../src/dev-server/app-bundle';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 
@@ -34,8 +34,12 @@ describe('bundleApp', () => {
 describe('withBundleScript', () => {
   it('points the entry script at the bundle, also when Vite stamped it after an update', () => {
     for (const src of ['/src/main.ts', '/src/main.ts?t=1797782986583']) {
-      expect(withBundleScript(`<body><script type="module" src="${src}"></script></body>`)).toBe(`<body><script type="module" src="${APP_BUNDLE_URL}"></script></body>`);
+      expect(withBundleScript(`<body><script type="module" src="${src}"></script></body>`)).toBe(`<body><script type="module" vite-ignore src="${APP_BUNDLE_URL}"></script></body>`);
     }
+  });
+  it('rewrites the page before Vite\'s own HTML hook sees /src/main.ts (which would pre-transform the unbundled app on every load)', () => {
+    const hook = appBundle(process.cwd()).transformIndexHtml;
+    expect(typeof hook === 'object' && hook !== null && 'order' in hook ? hook.order : undefined).toBe('pre');
   });
   it('leaves pages without the entry script as they are', () => {
     for (const html of ['<script type="module" src="/src/mainXts"></script>', '<script type="module" src="./bare-render.ts"></script>']) expect(withBundleScript(html)).toBe(html);

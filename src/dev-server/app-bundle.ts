@@ -81,11 +81,13 @@ export async function bundleApp(root: string, base = '/'): Promise<Built> {
 }
 
 /**
- * A page with the app's entry script pointing at the bundle instead (Vite may have stamped it:
- * /src/main.ts?t=...); other pages (the tests' bare page) as they are.
+ * A page with the app's entry script pointing at the bundle instead (a stamped /src/main.ts?t=...
+ * too); other pages (the tests' bare page) as they are. `vite-ignore` keeps Vite's HTML hook off
+ * the script (it would pre-transform /@lab/main.js, which is not one of its modules) and is
+ * removed by it.
  */
 export function withBundleScript(html: string): string {
-  return html.replace(new RegExp(`src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"`), `src="${APP_BUNDLE_URL}"`);
+  return html.replace(new RegExp(`src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"`), `vite-ignore src="${APP_BUNDLE_URL}"`);
 }
 
 /**
@@ -179,7 +181,10 @@ export function appBundle(root: string): Plugin {
       s.watcher.on('add', touched);
       s.watcher.on('unlink', touched);
     },
-    transformIndexHtml: (html) => (off ? html : withBundleScript(html)),
+    // 'pre': before Vite's own HTML hook, which would otherwise see /src/main.ts, pre-transform it
+    // and, import by import, warm the whole unbundled graph on every page load (a second copy of
+    // the app's work competing with its first frame, a broken save logged as a "Pre-transform error")
+    transformIndexHtml: { order: 'pre', handler: (html) => (off ? html : withBundleScript(html)) },
     async handleHotUpdate({ file, server: s }) {
       if (off || !builds.wants(file, src)) return undefined;
       await rebuild(s);

@@ -3,11 +3,11 @@
 // shader files were 62 of the page's 166 module requests (120-170 ms each while the page loads).
 // The rest of the app now comes bundled too (app-bundle.ts); this module stays Vite's for its HMR.
 // A saved file reaches a running page through shader-push.ts; Vite invalidates this module then (its
-// files are watch files), so the next page load reads the new text. A new or deleted file reloads
+// files are watch files), so the next page load reads the new text. A new or deleted file updates
 // the module, and Vite's HMR re-runs src/shaders/sources.ts with the new list. Node-only code.
 import { readFileSync, readdirSync } from 'node:fs';
 import { join, relative } from 'node:path';
-import type { Plugin, ViteDevServer } from 'vite';
+import type { Plugin } from 'vite';
 import { inside } from './paths.ts';
 
 const SHADER_SOURCES_ID = 'virtual:shader-sources';
@@ -33,8 +33,6 @@ export function shaderTexts(root: string, files: readonly string[] = glslFiles(r
 }
 
 export function shaderSources(shadersRoot: string): Plugin {
-  let server: ViteDevServer | undefined;
-  const module = () => server?.moduleGraph.getModuleById(RESOLVED_ID);
   return {
     name: 'texture-lab-shader-sources',
     resolveId: (id) => (id === SHADER_SOURCES_ID ? RESOLVED_ID : undefined),
@@ -44,14 +42,13 @@ export function shaderSources(shadersRoot: string): Plugin {
       for (const f of files) this.addWatchFile(f);
       return `export default ${JSON.stringify(Object.fromEntries(shaderTexts(shadersRoot, files)))};\n`;
     },
-    configureServer(s) {
-      server = s;
-      const added = (file: string): void => {
-        const m = module();
-        if (m && file.endsWith('.glsl') && inside(shadersRoot, file)) void s.reloadModule(m);
-      };
-      s.watcher.on('add', added);
-      s.watcher.on('unlink', added);
+    // A new or deleted shader file updates this module alone (src/shaders/sources.ts takes the new
+    // list). Left to Vite, a file deleted and created again would be a leftover watch-file node
+    // with no importer, and its update a full page reload.
+    hotUpdate(options) {
+      if (options.type === 'update' || !options.file.endsWith('.glsl') || !inside(shadersRoot, options.file)) return undefined;
+      const m = this.environment.name === 'client' ? this.environment.moduleGraph.getModuleById(RESOLVED_ID) : undefined;
+      return m ? [m] : [];
     },
   };
 }
