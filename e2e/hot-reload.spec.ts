@@ -73,6 +73,11 @@ test('the app comes as one bundled module; a TypeScript save rebuilds it and rel
   await openLab(page, 'technique=triplanar&size=480x270&gui=0');
   const scripts = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname).filter((p) => /\.(ts|js)$/.test(p)));
   expect(scripts).toContain('/@lab/main.js');
+  // the sources module (preloaded beside the bundle) and its imports came once each
+  const preloaded = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname).filter((p) => /sources\.ts|shader-sources|routes\.ts/.test(p)));
+  expect(preloaded.sort()).toEqual(['/@id/__x00__virtual:shader-sources', '/src/dev-server/routes.ts', '/src/shaders/sources.ts']);
+  // with gui=0 the editor's chunk (CodeMirror) is never loaded
+  expect(scripts.filter((p) => p.includes('editor'))).toEqual([]);
   // from src/ only the kept module (the shader sources, with their HMR) and what it imports
   expect(scripts.filter((p) => p.startsWith('/src/')).sort()).toEqual(['/src/dev-server/routes.ts', '/src/shaders/sources.ts']);
   const mark = () => page.evaluate(() => (window as unknown as { marker?: number }).marker);

@@ -9,7 +9,7 @@ import { preference, safeStorage } from './app/storage';
 import { saveToDisk } from './app/save-to-disk';
 import { createContext, rendererName } from './gl/context';
 import { copyText, download, openImportDialog } from './gui/dialogs';
-import { createEditor } from './gui/editor';
+import type { Editor } from './gui/editor';
 import { startHud } from './gui/hud';
 import { watchInteraction } from './app/interaction';
 import { startReferenceProgress } from './gui/reference-progress';
@@ -55,6 +55,12 @@ function main(): void {
   applySharedFragment(app, window.location.hash);
   const heldBack = app.safeMode.recover(); // code that hung the GPU last time does not run again
   applyUrl(app, window.location.search);
+  // asked before the program's first draw: a query waits for the GPU process, busy with that draw afterwards
+  const renderer = rendererName(gl);
+  // the editor (CodeMirror, half the app's code) comes in its own chunk, only with the GUI on, and
+  // loads while the program compiles
+  const editorModule = app.gui ? import('./gui/editor') : undefined;
+  app.prepare(); // the program compiles and the textures load while the controls are built
 
   const loadFile = (channel: number, file: File): void => {
     app.channels
@@ -72,10 +78,10 @@ function main(): void {
   const pickFile = acceptFiles(canvas, { loadImage: loadFile, importText, dropImage });
 
   const editorEl = byId('editor');
-  const editor = app.gui ? createEditor(editorEl, app, import.meta.env.DEV ? saveToDisk : undefined) : undefined;
+  let editor: Editor | undefined; // once its chunk is in
   const editorOpen = preference(storage, EDITOR_KEY);
   const setEditorOpen = (open: boolean): void => {
-    editorEl.hidden = !open || !editor;
+    editorEl.hidden = !open || !editorModule;
     editorOpen.set(open);
   };
   setEditorOpen(editorOpen.get() ?? window.innerWidth >= 1200);
@@ -144,16 +150,21 @@ function main(): void {
       editor?.notice();
     },
   });
-  if (heldBack.length > 0) {
-    setEditorOpen(true);
-    if (heldBack[0]) editor?.show(heldBack[0]);
-  }
+  if (heldBack.length > 0) setEditorOpen(true);
+  void editorModule?.then(
+    ({ createEditor }) => {
+      editor = createEditor(editorEl, app, import.meta.env.DEV ? saveToDisk : undefined);
+      if (heldBack[0]) editor.show(heldBack[0]);
+      refreshMessages();
+    },
+    (e: Error) => app.warn(`the code editor did not load: ${e.message}`),
+  );
 
   watchInteraction(window, (now) => app.budget.interact(now));
   startHud(byId('hud'), app);
   byId('hud').hidden = !app.gui; // gui=0 is a clean view: no panel, no status line
   if (app.gui) startReferenceProgress(byId('reference-progress'), referenceProgress);
-  window.lab = createLab(app, rendererName(gl));
+  window.lab = createLab(app, renderer);
   refreshMessages();
   app.start();
   void app.ready.then(refreshLegend);

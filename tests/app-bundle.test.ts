@@ -41,6 +41,12 @@ describe('withBundleScript', () => {
     const hook = appBundle(process.cwd()).transformIndexHtml;
     expect(typeof hook === 'object' && hook !== null && 'order' in hook ? hook.order : undefined).toBe('pre');
   });
+  it('preloads the kept sources module beside the bundle', () => {
+    const html = withBundleScript('<html><head><title>x</title></head><body><script type="module" src="/src/main.ts"></script></body></html>');
+    const preloads = [...html.matchAll(/<link rel="modulepreload" href="([^"]+)" \/>/g)].map((m) => m[1]);
+    expect(preloads).toEqual(['/src/shaders/sources.ts']);
+    expect(html.indexOf('modulepreload')).toBeLessThan(html.indexOf('</head>'));
+  });
   it('leaves pages without the entry script as they are', () => {
     for (const html of ['<script type="module" src="/src/mainXts"></script>', '<script type="module" src="./bare-render.ts"></script>']) expect(withBundleScript(html)).toBe(html);
   });

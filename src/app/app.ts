@@ -201,6 +201,20 @@ export class App {
     this.events.messages?.();
   }
 
+  /**
+   * Build the program, start its textures, and draw it into one pixel of the canvas: the GPU builds
+   * the program's pipeline at its first draw (SwiftShader: several hundred ms), so it does that
+   * while the page builds its editor and controls, not when the first frame is due. start() follows.
+   */
+  prepare(): void {
+    this.rebuild();
+    const call = this.drawCall();
+    if (!call || this.lost) return;
+    this.safeMode.beforeDraw(); // the program's first draw: untrusted code opens its trial here
+    this.drawer.warmUp(call);
+    this.safeMode.afterDraw();
+  }
+
   start(): void {
     this.startedAt = performance.now();
     this.rebuild();

@@ -29,6 +29,12 @@ export const APP_BUNDLE_URL = `${BUNDLE_DIR}main.js`;
 const ENTRY_URL = '/src/main.ts';
 /** Modules that stay Vite's (by path under the root), imported by the bundle as URLs. */
 const KEPT = ['src/shaders/sources.ts'];
+/**
+ * The kept modules, preloaded by the page beside the bundle (the browser then fetches their imports
+ * by the URLs Vite wrote into them): without this they came one round after another once the bundle
+ * had been parsed (~200 ms after it arrived, the sources module, then its imports ~100 ms later).
+ */
+const PRELOADED = KEPT.map((p) => `/${p}`);
 
 export interface Built {
   /** Served files by URL path: the entry, the lazy chunks and a source map of each. */
@@ -87,7 +93,10 @@ export async function bundleApp(root: string, base = '/'): Promise<Built> {
  * removed by it.
  */
 export function withBundleScript(html: string): string {
-  return html.replace(new RegExp(`src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"`), `vite-ignore src="${APP_BUNDLE_URL}"`);
+  const entry = new RegExp(`<script type="module" src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"></script>`);
+  if (!entry.test(html)) return html;
+  const preloads = PRELOADED.map((u) => `<link rel="modulepreload" href="${u}" />`).join('');
+  return html.replace(entry, `<script type="module" vite-ignore src="${APP_BUNDLE_URL}"></script>`).replace('</head>', `${preloads}</head>`);
 }
 
 /**

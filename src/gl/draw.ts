@@ -56,6 +56,16 @@ export class Drawer {
     if (scissor) gl.disable(gl.SCISSOR_TEST);
   }
 
+  /**
+   * Draw into one pixel of the canvas and submit: the GPU builds the program's pipeline at its first
+   * draw (SwiftShader: several hundred ms), and builds it for this target only (one drawn into an
+   * offscreen target of another format is no help to the canvas), so the page can start that early.
+   */
+  warmUp(call: DrawCall): void {
+    this.draw(call, null, [0, 0, 1, 1]);
+    this.gl.flush();
+  }
+
   /** The canvas's current pixels (rows bottom-up). */
   readCanvas(width: number, height: number): Uint8Array {
     this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, null);
