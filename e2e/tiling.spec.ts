@@ -205,7 +205,6 @@ for (const [name, query] of [['top', TOP], ['perspective', PERSPECTIVE]] as cons
       const bad = diffStats(rep, await captureCanvas(page));
       console.log(`${m} grads=implicit (negative control): off ${bad.off}, max ${bad.max}`);
       expect(bad.off, `${m} with grads=implicit must show seams: off ${bad.off}`).toBeGreaterThan(500);
-      await set(page, m, { grads: 'continuous' });
     }
     expect(consoleErrors).toEqual([]);
   });
