@@ -120,6 +120,8 @@ export class App {
   private firstFrame: (() => void) | undefined;
   /** When start() ran (performance.now()). */
   private startedAt = 0;
+  /** prepare() ran: the program is built and its first draw submitted. */
+  private prepared = false;
   readonly ready: Promise<void>;
 
   constructor(
@@ -207,6 +209,7 @@ export class App {
    * while the page builds its editor and controls, not when the first frame is due. start() follows.
    */
   prepare(): void {
+    this.prepared = true;
     this.rebuild();
     const call = this.drawCall();
     if (!call || this.lost) return;
@@ -217,7 +220,8 @@ export class App {
 
   start(): void {
     this.startedAt = performance.now();
-    this.rebuild();
+    // every state change since prepare() rebuilt by itself (setTechnique, a view needing the instrumented variant)
+    if (!this.prepared) this.prepare();
     const loop = (now: number): void => {
       this.frame(now);
       requestAnimationFrame(loop);
