@@ -73,12 +73,14 @@ describe('BundleBuilds', () => {
     expect(calls).toHaveLength(1);
     calls[0]?.finish(built('a'));
     expect(await first).toMatchObject({ files: new Set(['/repo/src/a.ts']) });
+    expect(b.announces(await first)).toBe(false); // a newer build is on its way: one reload, not two
     await tick();
     expect(calls).toHaveLength(2); // the queued one starts when the first is done
     const served = b.current();
     calls[1]?.finish(built('b'));
     expect(await second).toBe(await served);
     expect(b.latest).toBe(await second);
+    expect(b.announces(await second)).toBe(true);
   });
   it('after a failed build serves the error as latest, keeps the last good build, and rebuilds on any script under src/', async () => {
     const { calls, build, built } = controlledBuilds();

@@ -93,10 +93,10 @@ export async function bundleApp(root: string, base = '/'): Promise<Built> {
  * removed by it.
  */
 export function withBundleScript(html: string): string {
-  const entry = new RegExp(`<script type="module" src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"></script>`);
+  const entry = new RegExp(`src="${ENTRY_URL.replaceAll('.', '\\.')}(?:\\?[^"]*)?"`);
   if (!entry.test(html)) return html;
   const preloads = PRELOADED.map((u) => `<link rel="modulepreload" href="${u}" />`).join('');
-  return html.replace(entry, `<script type="module" vite-ignore src="${APP_BUNDLE_URL}"></script>`).replace('</head>', `${preloads}</head>`);
+  return html.replace(entry, `vite-ignore src="${APP_BUNDLE_URL}"`).replace('</head>', `${preloads}</head>`);
 }
 
 /**
@@ -141,6 +141,11 @@ export class BundleBuilds {
     return next;
   }
 
+  /** Whether `r` is the result to tell the pages about: the newest, with no newer build queued or running (each would reload them again). */
+  announces(r: Built | Error): boolean {
+    return r === this.latest && this.running === undefined && this.queued === undefined;
+  }
+
   /** Whether a saved file rebuilds: one the last good bundle holds, or any script under src/ (new imports, a build that failed before reaching it). */
   wants(file: string, srcRoot: string): boolean {
     const f = normalizePath(file);
@@ -162,7 +167,7 @@ export function appBundle(root: string): Plugin {
   /** Build, then tell the pages (a newer build tells them itself): reload for a good build; one that failed keeps the page (and its unsaved work) and shows why. */
   const rebuild = async (s: ViteDevServer): Promise<void> => {
     const r = await builds.request();
-    if (r !== builds.latest) return;
+    if (!builds.announces(r)) return;
     s.ws.send(r instanceof Error ? { type: 'error', err: { message: `app bundle: ${r.message}`, stack: '' } } : { type: 'full-reload' });
   };
   return {
