@@ -10,7 +10,7 @@ export interface BareInput {
   time: number;
 }
 
-export async function renderBare(input: BareInput): Promise<number[]> {
+export async function renderBare(input: BareInput): Promise<Uint8Array> {
   const canvas = document.getElementById('c') as HTMLCanvasElement;
   canvas.width = input.width;
   canvas.height = input.height;
@@ -59,5 +59,5 @@ export async function renderBare(input: BareInput): Promise<number[]> {
   gl.drawArrays(gl.TRIANGLES, 0, 3);
   const px = new Uint8Array(input.width * input.height * 4);
   gl.readPixels(0, 0, input.width, input.height, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  return Array.from(px);
+  return px; // typed: Playwright carries it as base64 (see captureCanvas in fixtures.ts)
 }

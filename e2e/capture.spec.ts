@@ -39,7 +39,7 @@ test('lab.screenshot: at the canvas size the canvas pixel for pixel; 1920x1080 t
   });
   const png = PNG.sync.read(Buffer.from(small ?? '', 'base64'));
   expect([png.width, png.height]).toEqual([320, 180]);
-  const canvas = await page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
+  const canvas = await page.evaluate(() => window.lab?.pixels().data ?? new Uint8Array(0)); // typed: see captureCanvas
   let differ = 0;
   for (let y = 0; y < 180; y++) {
     for (let x = 0; x < 320 * 4; x++) if (png.data[y * 1280 + x] !== canvas[(179 - y) * 1280 + x]) differ++;
@@ -176,7 +176,7 @@ test('lab.record png-zip: 60 PNGs, frame i is the lab at t0 + i/30', async ({ pa
   for (const i of [0, 1, 29, 59]) {
     const lab = await page.evaluate(async (t) => {
       await window.lab?.set({ time: t });
-      return Array.from(window.lab?.pixels().data ?? []);
+      return window.lab?.pixels().data ?? new Uint8Array(0); // typed: see captureCanvas
     }, T0 + i / 30);
     const f = frames[i]?.data ?? Buffer.alloc(0);
     let differ = 0;
@@ -223,7 +223,7 @@ test('with an A/B split or the diff view the PNG shows what the canvas shows', a
     await installB64(page);
     const shot = await page.evaluate(async () => window.b64?.(await (window.lab?.screenshot({ width: 320, height: 180, tile: 128 }) ?? Promise.reject(new Error('no lab')))));
     const png = PNG.sync.read(Buffer.from(shot ?? '', 'base64'));
-    const canvas = await page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
+    const canvas = await page.evaluate(() => window.lab?.pixels().data ?? new Uint8Array(0)); // typed: see captureCanvas
     let differ = 0;
     for (let y = 0; y < 180; y++) for (let x = 0; x < 1280; x++) if (png.data[y * 1280 + x] !== canvas[(179 - y) * 1280 + x]) differ++;
     expect(differ, `${q}: bytes that differ from the canvas (3 x 2 tiles)`).toBe(0);

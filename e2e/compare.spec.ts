@@ -69,11 +69,11 @@ test('the reference of tiling-repeat in the top view is smooth and matches the m
   test.setTimeout(180_000);
   await openLab(page, `technique=tiling-repeat&camera=top&dist=12&t=2&samples=8&aniso=1&${SMALL}`);
   const plain = await captureCanvas(page);
-  const ref = await page.evaluate(async () => Array.from((await window.lab?.reference())?.data ?? []));
+  const ref = Array.from(await page.evaluate(async () => (await window.lab?.reference())?.data ?? new Uint8Array(0)));
   // one sample per pixel at the finest level: what the brute-force reference averages
   await page.evaluate(() => window.lab?.set({ params: { samples: 1, quality: 'brute' } }));
   await expect.poll(() => page.evaluate(() => window.lab?.state().params.quality)).toBe('brute');
-  const single = await page.evaluate(async () => Array.from((await window.lab?.reference())?.data ?? []));
+  const single = Array.from(await page.evaluate(async () => (await window.lab?.reference())?.data ?? new Uint8Array(0)));
   const hf = (px: number[]): number => {
     let e = 0;
     for (let y = 0; y < H; y++)

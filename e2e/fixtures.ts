@@ -99,9 +99,13 @@ export async function canvasStats(page: Page): Promise<CanvasStats> {
   });
 }
 
-/** The canvas's pixels as a plain array (rows bottom-up), for meanAbsDiff and friends. */
+/**
+ * The canvas's pixels as a plain array (rows bottom-up), for meanAbsDiff and friends. The page
+ * returns the typed array itself: Playwright carries typed arrays as base64 (a 480x270 canvas in
+ * ~40 ms), a plain array element by element (~2 s); the plain array is made here.
+ */
 export async function captureCanvas(page: Page): Promise<number[]> {
-  return page.evaluate(() => Array.from(window.lab?.pixels().data ?? []));
+  return Array.from(await page.evaluate(() => window.lab?.pixels().data ?? new Uint8Array(0)));
 }
 
 /** The canvas as an image (rows bottom-up, GL order). */
@@ -109,7 +113,7 @@ export async function canvas(page: Page): Promise<Rgba> {
   return page.evaluate(() => {
     const p = window.lab?.pixels();
     if (!p) throw new Error('no lab');
-    return { width: p.width, height: p.height, data: Array.from(p.data) };
+    return { width: p.width, height: p.height, data: p.data }; // typed: see captureCanvas
   });
 }
 
@@ -118,7 +122,7 @@ export async function probe(page: Page, slug: string, params: Record<string, unk
   const r = await page.evaluate(([s, p]) => {
     const x = window.lab?.probe(s as string, p as Record<string, unknown>);
     if (!x) throw new Error('no lab');
-    return { width: x.width, height: x.height, data: Array.from(x.data), errors: x.errors, warnings: x.warnings };
+    return { width: x.width, height: x.height, data: x.data, errors: x.errors, warnings: x.warnings }; // typed: see captureCanvas
   }, [slug, params] as const);
   expect(r.errors, `probe ${slug} errors`).toEqual([]);
   expect(r.warnings, `probe ${slug} warnings`).toEqual([]);

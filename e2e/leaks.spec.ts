@@ -71,8 +71,8 @@ test(`${ROUNDS * CYCLE} switches of technique, texture and compare mode leave GL
   expect(await page.evaluate(() => typeof window.gc === 'function' && window.__glObjects !== undefined)).toBe(true);
   for (let i = 0; i < CYCLE; i++) await step(page, i); // warm-up: every program compiled, every texture loaded
   // a user image in channel 1, replaced each round: the old texture must go
-  const png = await page.evaluate(() => fetch('/textures/uv-checker.png').then((r) => r.blob()).then((b) => b.arrayBuffer()).then((a) => Array.from(new Uint8Array(a))));
-  const loadUserImage = (): Promise<void> => page.evaluate((bytes) => window.lab?.loadImage(1, new Uint8Array(bytes), 'user.png'), png);
+  const png = await page.evaluate(() => fetch('/textures/uv-checker.png').then((r) => r.blob()).then((b) => b.arrayBuffer()).then((a) => new Uint8Array(a))); // typed: carried as base64
+  const loadUserImage = (): Promise<void> => page.evaluate((bytes) => window.lab?.loadImage(1, bytes, 'user.png'), png);
   await loadUserImage();
   await step(page, 0);
   const before = await snapshot(page);

@@ -30,7 +30,7 @@ async function bareRender(page: Page, ex: { code: string; channels: { channel: n
   await bare.goto('/e2e/bare.html');
   const px = await bare.evaluate(renderBare, { header: SHADERTOY_HEADER, code: ex.code, channels: ex.channels, width: W, height: H, time: T });
   await bare.close();
-  return px;
+  return Array.from(px);
 }
 
 /** Options beyond the defaults whose code paths the export must carry too (query parameters). */
