@@ -40,7 +40,9 @@ export function shaderSources(shadersRoot: string): Plugin {
       if (id !== RESOLVED_ID) return undefined;
       const files = glslFiles(shadersRoot);
       for (const f of files) this.addWatchFile(f);
-      return `export default ${JSON.stringify(Object.fromEntries(shaderTexts(shadersRoot, files)))};\n`;
+      // no source map: Vite would inline one (base64, ~370 KB of the module's 580) for a module
+      // that is one JSON literal, and every page load would fetch and parse it
+      return { code: `export default ${JSON.stringify(Object.fromEntries(shaderTexts(shadersRoot, files)))};\n`, map: { mappings: '' } };
     },
     // A new or deleted shader file updates this module alone (src/shaders/sources.ts takes the new
     // list). Left to Vite, a file deleted and created again would be a leftover watch-file node
