@@ -27,14 +27,14 @@ const installB64 = (page: Page) =>
       });
   });
 
-test('lab.screenshot: at the canvas size the canvas pixel for pixel; 1920x1080 the same in tiles as in one draw', async ({ page, consoleErrors }) => {
+test('lab.screenshot: at the canvas size (its default) the canvas pixel for pixel; 1920x1080 the same in tiles as in one draw', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
   await openLab(page, 'technique=triplanar&t=2&size=320x180&gui=0');
   await installB64(page);
   const small = await page.evaluate(async () => {
     const lab = window.lab;
     if (!lab) throw new Error('no lab');
-    const shot = await lab.screenshot({ width: 320, height: 180 });
+    const shot = await lab.screenshot(); // no size: the canvas's
     return window.b64?.(shot);
   });
   const png = PNG.sync.read(Buffer.from(small ?? '', 'base64'));

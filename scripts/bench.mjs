@@ -225,12 +225,18 @@ try {
   if (ONLY.includes('hot')) {
     await page.goto(base + QUERY);
     await page.evaluate(() => window.lab.ready);
-    await page.evaluate(() => window.lab.set({ paused: false }));
     const hot = [];
     const hmr = [];
     const hops = [];
+    // the baseline interleaved, one raw compile before each reload (lab paused meanwhile, as for
+    // the first baseline): this machine's speed drifts between minutes by as much as the target's margin
+    const rawHot = [];
     await page.evaluate(() => window.addEventListener('lab:shaders', () => { window.__hmrAt = performance.timeOrigin + performance.now(); }));
     for (let i = 0; i < RUNS; i++) {
+      await page.evaluate(() => window.lab.set({ paused: true }));
+      rawHot.push(...(await rawCompile(page, 1)));
+      await page.evaluate(() => window.lab.set({ paused: false }));
+      await page.waitForTimeout(300); // time running: frames of the old program in flight
       const v0 = await page.evaluate(() => window.lab.programVersion());
       const waiter = page.evaluate((v) => new Promise((resolve) => {
         const canvas = document.getElementById('view');
@@ -257,8 +263,8 @@ try {
       await page.waitForTimeout(200); // the late-save guard looks at the file again after 120 ms
     }
     writeFileSync(FILE, original);
-    figure('hot reload, time running (write -> frame)', hot, raw, 'ms', 'raw compile+link+draw');
-    figure('  of it: write -> sources event in the page', hmr, raw, 'ms', 'raw compile+link+draw');
+    figure('hot reload, time running (write -> frame)', hot, rawHot, 'ms', 'raw compile+link+draw');
+    figure('  of it: write -> sources event in the page', hmr, rawHot, 'ms', 'raw compile+link+draw');
     const hop = (k) => median(hops.map((h) => h[k]));
     console.log(`  hops (medians): save -> dev server ${hop('watcher').toFixed(1)} ms, -> page message ${hop('message').toFixed(1)} ms, -> sources event ${hop('event').toFixed(1)} ms, include resolution + compile ${hop('rebuild').toFixed(1)} ms, -> frame submitted ${hop('toFrame').toFixed(1)} ms, -> GPU done ${hop('gpu').toFixed(1)} ms`);
     figures.push({ name: 'hot reload hops', unit: 'ms', hops: Object.fromEntries(['watcher', 'message', 'event', 'rebuild', 'toFrame', 'gpu'].map((k) => [k, hop(k)])) });

@@ -31,6 +31,12 @@ describe('repetition section', () => {
     const md = repetitionSection({ ...data, why }).join('\n');
     expect(md).toContain('At variation = 0 (three identical copies: only the tables act) it already has contrast bricks 0.970 and W1 bricks 1.81');
     expect(md).toContain('magnified (distance 1, level 0) bricks 1.007 / W1 0.54');
-    expect(md).toContain("at its default contrast gain (0.5: no gain, the weights as Mikkelsen's w^k times luminance) is bricks 0.924; with gain 0.8 it is bricks 0.966 (W1 bricks 0.84)");
+    expect(md).toContain("at its default contrast gain (0.7, the default of Mikkelsen's demo for colour) is bricks 0.924; with gain 0.8 it is bricks 0.966 (W1 bricks 0.84)");
+    expect(md).not.toContain('without the gain');
+  });
+  it('gives tiling-hex without the gain where it was measured', () => {
+    const why = [{ texture: 'bricks', histogramAt0: { contrast: 0.97, w1: 1.81 }, histogramMagnified: { contrast: 1.007, w1: 0.54 }, hexGain: { gain: 0.8, contrast: 0.954, w1: 1.09 }, hexNoGain: { gain: 0.5, contrast: 0.924, w1: 1.69 } }];
+    const md = repetitionSection({ ...data, why }).join('\n');
+    expect(md).toContain("without the gain (0.5: the weights as Mikkelsen's w^k times luminance alone) bricks 0.924 (W1 1.69); with gain 0.8 it is bricks 0.954");
   });
 });

@@ -3,8 +3,9 @@
 // Source: Morten S. Mikkelsen, "Practical Real-Time Hex-Tiling", JCGT 11(2), 2022,
 // https://jcgt.org/published/0011/03/05/
 // Parameters: variation, rotation (strength: 0 = offsets only), sharpness (the weight exponent),
-// contrastgain (on the weights, 0.5 = none), blend (linear | variance: the variance-preserving
-// blend around the texture's mean, lib/tiling/variance.glsl), grads (continuous | implicit: the
+// contrastgain (on the weights: 0.5 = none; default 0.7, Mikkelsen's demo's for colour), blend
+// (linear | variance: the variance-preserving blend around the texture's mean,
+// lib/tiling/variance.glsl), grads (continuous | implicit: the
 // implicit-derivative lookup of the jumped uv), scale, objects (biplanar | dominant,
 // lib/tiling/surface.glsl), derivatives, view (shaded | mip | fetches | weights | cells).
 // Cost: 3 fetches per pixel (4 with blend=variance: the mean; twice that in the blend bands of

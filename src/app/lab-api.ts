@@ -117,9 +117,9 @@ export interface Lab {
   reloadTrace(): { changedAt: number; receivedAt: number; eventAt: number; rebuiltAt: number; drawnAt: number };
   /**
    * The current view as a PNG of any size (tiled above the GPU's limit or `tile`), carrying the
-   * share link; at the canvas's size its pixels are the canvas's. `crop`: only that part.
+   * share link; at the canvas's size (the default) its pixels are the canvas's. `crop`: only that part.
    */
-  screenshot(opts: ShotOptions): Promise<Blob>;
+  screenshot(opts?: ShotOptions): Promise<Blob>;
   /** Offline recording from the current time, 1/fps per frame: a zip of PNGs or a WebM video. */
   record(opts: RecordOptions): Promise<Blob>;
 }
@@ -258,7 +258,7 @@ export function createLab(app: App, renderer: string): Lab {
       const at = (q: number): number => xs[Math.min(xs.length - 1, Math.floor(q * xs.length))] ?? 0;
       return { frames: xs.length, medianMs: at(0.5), p95Ms: at(0.95), scale: app.budget.scale, drawnScale: app.drawnScale, strips: app.drawnStrips, frameMs: app.budget.lastFrameMs, shownVersion: app.shownVersion };
     },
-    screenshot: (opts: ShotOptions) => app.atFullResolution(() => screenshot(app, opts)),
+    screenshot: (opts: ShotOptions = {}) => app.atFullResolution(() => screenshot(app, opts)),
     record: (opts: RecordOptions) => app.atFullResolution(() => record(app, opts)),
   };
 }

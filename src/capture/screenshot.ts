@@ -10,8 +10,9 @@ import { type Crop, DEFAULT_TILE, checkWalk, walkTiles } from './tiles';
 import { VIEW_KEY } from './view-link';
 
 export interface ShotOptions {
-  width: number;
-  height: number;
+  /** The image's size (default: the canvas's drawing buffer). */
+  width?: number;
+  height?: number;
   /** Tile side in pixels (default: 2048, or the GPU's limit if lower). */
   tile?: number;
   /** Only this part of the width x height image, from its top-left corner. */
@@ -38,8 +39,8 @@ export const breathe = (signal?: AbortSignal): Promise<void> =>
     setTimeout(() => (signal?.aborted ? reject(aborted()) : resolve()), 0);
   });
 
-export async function screenshot(app: App, o: ShotOptions): Promise<Blob> {
-  const full = { width: Number(o.width), height: Number(o.height) };
+export async function screenshot(app: App, o: ShotOptions = {}): Promise<Blob> {
+  const full = { width: Number(o.width ?? app.canvas.width), height: Number(o.height ?? app.canvas.height) };
   const limit = drawableLimit(app.drawer.gl);
   const { crop, tile } = checkWalk(full, o.crop, o.tile ?? Math.min(DEFAULT_TILE, limit), limit);
   await app.ready;

@@ -79,8 +79,10 @@ export const contrastGain: FloatParam = {
   min: 0.05,
   max: 0.95,
   step: 0.01,
-  default: 0.5,
-  help: 'S-curve on the normalised weights: 0.5 = none, larger pushes them apart (harder transitions)',
+  // Mikkelsen's demo (github.com/mmikk/hextile-demo, hextile-demo.cpp): 0.7 for colour, 0.5 (none)
+  // for normal maps; the paper applies the contrast function to colour to reduce its loss of contrast
+  default: 0.7,
+  help: 'S-curve on the normalised weights: 0.5 = none, larger pushes them apart (harder transitions); 0.7 = Mikkelsen\'s default for colour',
 };
 
 export const exponent: FloatParam = {

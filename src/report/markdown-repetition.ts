@@ -1,7 +1,8 @@
 // The report's repetition table for every method and blend on two textures (page-repetition.ts's
 // data), the targets it is held to, and claim 8 judged again over all of them. Pure.
 import type { RepetitionData, RepetitionRow } from './page-repetition';
-import { ROTATIONS, ROTATING } from './page-repetition';
+import { HEX_NO_GAIN, ROTATIONS, ROTATING } from './page-repetition';
+import { contrastGain } from '../registry/tiling';
 
 export const REPETITION_TARGETS = {
   /** A cue is broken below this share of the plain repeat's strength above chance. */
@@ -68,9 +69,10 @@ function whyLines(d: RepetitionData): string[] {
       "non-linear map of a filtered value sharpens it (contrast above 1). Minified, the per-level table (the Deliot-Heitz prefilter, here the mean colour of the texels " +
       'whose filtered Gaussian value falls on each entry) can only give a conditional mean. The blending methods with blend=variance keep unblended areas that are exact ' +
       'copies of the filtered source, which is why they end up closer in histogram.',
-    `- **tiling-hex's contrast** at its default contrast gain (0.5: no gain, the weights as Mikkelsen's w^k times luminance) is ${list((w) => f3(hexDefault(w.texture)))}; ` +
+    `- **tiling-hex's contrast** at its default contrast gain (${contrastGain.default}, the default of Mikkelsen's demo for colour) is ${list((w) => f3(hexDefault(w.texture)))}; ` +
+      (d.why.every((w) => w.hexNoGain) ? `without the gain (${HEX_NO_GAIN}: the weights as Mikkelsen's w^k times luminance alone) ${list((w) => `${f3(w.hexNoGain!.contrast)} (W1 ${f2(w.hexNoGain!.w1)})`)}; ` : '') +
       `with gain ${at('stones')?.hexGain.gain ?? d.why[0]!.hexGain.gain} it is ${list((w) => f3(w.hexGain.contrast))} (W1 ${list((w) => f2(w.hexGain.w1))}): on the bricks the wide blend zones mix mortar lines of ` +
-      'three copies, and a sharper transition keeps them apart. The default stays the paper\'s; the row above is the default.',
+      'three copies, and a sharper transition keeps them apart. The default stays the demo\'s; the row above is the default.',
     '',
   ];
 }

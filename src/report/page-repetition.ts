@@ -6,6 +6,7 @@ import type { Measurement } from '../app/measure';
 import { luminance } from '../metrics/periodicity';
 import { downsample2, featureRecurrence, gridCue, nearLattice } from './cues';
 import { luminanceHistogram, wasserstein1 } from './histogram-distance';
+import { contrastGain } from '../registry/tiling';
 import { show } from './page-common';
 import { REPEAT, VIEWS } from './types';
 import type { RepetitionData, RepetitionRow, RepetitionWhy } from './repetition-types';
@@ -27,6 +28,8 @@ export const ROTATING = ['tiling-hex'];
 export const ROTATIONS = 12;
 /** The contrast gain the explanation of tiling-hex's contrast tries beside the default. */
 export const HEX_GAIN = 0.8;
+/** No contrast gain: the weights as Mikkelsen's w^k times luminance alone. */
+export const HEX_NO_GAIN = 0.5;
 
 const recurrence = (lag: number) => ({ patch: Math.max(4, Math.round(lag / 4)), cols: 8, rows: 4, threshold: 0.9 });
 
@@ -111,8 +114,9 @@ export async function repetition(lab: Lab, draws: number): Promise<RepetitionDat
         histogramAt0: await against('tiling-histogram', { ...base, variation: 0 }, rep),
         histogramMagnified: await against('tiling-histogram', { ...close, variation: 0 }, closeRef),
         hexGain: { gain: HEX_GAIN, ...(await against('tiling-hex', { ...base, variation: 1, blend: 'linear', contrastgain: HEX_GAIN }, rep)) },
+        hexNoGain: { gain: HEX_NO_GAIN, ...(await against('tiling-hex', { ...base, variation: 1, blend: 'linear', contrastgain: HEX_NO_GAIN }, rep)) },
       });
-      await show(lab, 'tiling-hex', { ...base, contrastgain: 0.5 });
+      await show(lab, 'tiling-hex', { ...base, contrastgain: contrastGain.default });
     }
   }
   // leave the page as the other sections expect it: a later lab.set carries ch0 over

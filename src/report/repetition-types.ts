@@ -26,8 +26,10 @@ export interface RepetitionWhy {
   /** tiling-histogram at variation = 0 (three identical copies, so only the tables act) and magnified (top view at distance 1). */
   histogramAt0: { contrast: number; w1: number };
   histogramMagnified: { contrast: number; w1: number };
-  /** tiling-hex with a stronger contrast gain than its default (0.5 = no gain). */
+  /** tiling-hex with a stronger contrast gain than its default (0.7, Mikkelsen's for colour). */
   hexGain: { gain: number; contrast: number; w1: number };
+  /** tiling-hex without the contrast gain (0.5; absent from older reports). */
+  hexNoGain?: { gain: number; contrast: number; w1: number };
 }
 
 export interface RepetitionData {

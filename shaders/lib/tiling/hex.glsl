@@ -8,8 +8,9 @@
 //   "s" texture, "uv" continuous texture coordinate (one tile per unit), "dx"/"dy" its screen-space
 //   derivatives, "v" variation (scales offsets and rotations: 0 = exactly plain repeat), "r" rotation
 //   strength (0 = offsets only, 1 = any angle), "k" blend sharpness (the weight exponent; the paper
-//   uses 7), "g" contrast gain on the weights (0.5 = none, larger pushes them apart), "vb" true = the
-//   variance-preserving blend (tilingVariance) instead of the plain weighted sum
+//   uses 7), "g" contrast gain on the weights (0.5 = none, larger pushes them apart; Mikkelsen's
+//   demo uses 0.7 for colour, 0.5 for normal maps), "vb" true = the variance-preserving blend
+//   (tilingVariance) instead of the plain weighted sum
 // Helper used only here: tilingHexGain (the gain curve); the grid is tilingTriangleGrid.
 //   float tilingHexGain(float x, float g)
 // Each fetch's derivatives are rotated like its uv (a rotation keeps their length, so the mip level
