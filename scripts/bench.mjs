@@ -50,7 +50,7 @@ function figure(name, value, baseline, unit = 'ms', baselineName = '') {
   const b = typeof baseline === 'number' ? spread([baseline]) : spread(baseline);
   const ratio = v.median / b.median;
   figures.push({ name, unit, value: v, baseline: { name: baselineName, ...b }, ratio });
-  const d = Math.abs(v.median) < 1 ? 3 : 1; // sub-millisecond figures (the app's JS per frame) keep their digits
+  const d = unit === 'x' ? 2 : Math.abs(v.median) < 1 ? 3 : 1; // ratios and sub-millisecond figures (the app's JS per frame) keep their digits
   const f = (s) => (s.n > 1 ? `${s.median.toFixed(d)} ${unit} (min ${s.min.toFixed(d)}, p95 ${s.p95.toFixed(d)}, n=${s.n})` : `${s.median.toFixed(3)} ${unit}`);
   console.log(`${name.padEnd(44)} ${f(v).padEnd(40)} vs ${baselineName.padEnd(30)} ${f(b).padEnd(36)} ratio ${ratio.toFixed(2)}`);
 }
@@ -265,6 +265,9 @@ try {
     writeFileSync(FILE, original);
     figure('hot reload, time running (write -> frame)', hot, rawHot, 'ms', 'raw compile+link+draw');
     figure('  of it: write -> sources event in the page', hmr, rawHot, 'ms', 'raw compile+link+draw');
+    // each reload over the raw compile measured just before it: steadier than the medians' ratio
+    const paired = hot.map((h, i) => h / rawHot[i]);
+    figure('  each reload over its own baseline', paired, 1.3, 'x', 'target');
     const hop = (k) => median(hops.map((h) => h[k]));
     console.log(`  hops (medians): save -> dev server ${hop('watcher').toFixed(1)} ms, -> page message ${hop('message').toFixed(1)} ms, -> sources event ${hop('event').toFixed(1)} ms, include resolution + compile ${hop('rebuild').toFixed(1)} ms, -> frame submitted ${hop('toFrame').toFixed(1)} ms, -> GPU done ${hop('gpu').toFixed(1)} ms`);
     figures.push({ name: 'hot reload hops', unit: 'ms', hops: Object.fromEntries(['watcher', 'message', 'event', 'rebuild', 'toFrame', 'gpu'].map((k) => [k, hop(k)])) });
