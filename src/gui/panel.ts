@@ -95,7 +95,7 @@ export function createPanel(app: App, actions: PanelActions, container: HTMLElem
       app.changed();
     },
   };
-  time.add(timeView, 'time', 0, 120, 0.01).name('iTime (s)').listen();
+  time.add(timeView, 'time', 0, 120, 0.01).name('iTime (s)').decimals(2).listen();
   time.add(timeView, 'playPause').name('pause / resume (space)');
   time.add(timeView, 'step').name('step 1/60 s (→)');
   time.add(timeView, 'restart').name('restart');
