@@ -21,6 +21,7 @@
 //     the former mode (every fetch at the finest mip), interleaved so load drift hits all alike.
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
 // BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
+// BENCH_TECHNIQUES=a,b the typing section's techniques (default all);
 // BENCH_DRAWS (default 7) draws per program and round in the instrument section; BENCH_REF_RUNS
 // (default 2) repeats of the reference section; BENCH_PORT the server port; BENCH_TYPING_QUERY
 // more URL parameters for the typing pages (e.g. &budget=20); BENCH_LATENCY_SAMPLES (default 40)
@@ -306,7 +307,9 @@ try {
       await big.goto(base);
       await big.waitForFunction(() => window.lab !== undefined);
       await big.evaluate(() => window.lab.ready);
-      return big.evaluate(() => window.lab.techniques().map((t) => t.slug));
+      const all = await big.evaluate(() => window.lab.techniques().map((t) => t.slug));
+      const only = process.env.BENCH_TECHNIQUES?.split(',');
+      return only ? all.filter((s) => only.includes(s)) : all;
     })();
     // the floor under every figure below: the same window with no lab, a textarea typed into,
     // alone and beside a WebGL canvas of the lab's canvas size presented every animation frame
@@ -328,6 +331,7 @@ try {
       await big.keyboard.press('Control+End');
       await big.keyboard.type('\n// ', { delay: 20 });
       const typing = await inputLatency(big, () => big.keyboard.type('x'), LATENCY_SAMPLES);
+      if (process.env.BENCH_SAMPLES_LOG) console.log(`  ${slug} typing samples: ${typing.map((x) => x.toFixed(0)).join(' ')}`);
       const k = big.locator('#panel .lil-slider, #panel .slider').first();
       const box = await k.boundingBox();
       const slider = box
