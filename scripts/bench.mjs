@@ -325,7 +325,14 @@ try {
     for (const slug of slugs) {
       await big.goto(`${base}?technique=${slug}${process.env.BENCH_TYPING_QUERY ?? ''}`);
       await big.waitForFunction(() => window.lab !== undefined);
-      await big.evaluate(() => window.lab.ready);
+      // typing into a loaded page: lab.ready settles when the first frame is submitted, and that
+      // frame is drawn whole (at 1070x602 on SwiftShader, over a second for the heavier techniques,
+      // during which every input waits); a 1-pixel read waits until the GPU is through it
+      await big.evaluate(async () => {
+        await window.lab.ready;
+        const gl = document.getElementById('view').getContext('webgl2');
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+      });
       // a comment line typed at the end of the file: compiles (debounced) to the same image
       await big.locator('#editor .cm-content').click();
       await big.keyboard.press('Control+End');
