@@ -30,7 +30,7 @@ describe('repetition section', () => {
     const why = [{ texture: 'bricks', histogramAt0: { contrast: 0.97, w1: 1.81 }, histogramMagnified: { contrast: 1.007, w1: 0.54 }, hexGain: { gain: 0.8, contrast: 0.966, w1: 0.84 } }];
     const md = repetitionSection({ ...data, why }).join('\n');
     expect(md).toContain('At variation = 0 (three identical copies: only the tables act) it already has contrast bricks 0.970 and W1 bricks 1.81');
-    expect(md).toContain('magnified (distance 1, level 0) bricks 1.007 / W1 0.54');
+    expect(md).toContain('magnified (distance 1.5, level 0) bricks 1.007 / W1 0.54');
     expect(md).toContain("at its default contrast gain (0.7, the default of Mikkelsen's demo for colour) is bricks 0.924; with gain 0.8 it is bricks 0.966 (W1 bricks 0.84)");
     expect(md).not.toContain('without the gain');
   });

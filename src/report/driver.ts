@@ -79,7 +79,8 @@ async function screenshots(page: Page): Promise<Shot[]> {
   const shots: Shot[] = [];
   for (const im of IMAGES) {
     await set(page, im.technique, im.params, im.compare ?? null);
-    shots.push({ file: im.file, caption: im.caption, png: await page.locator('#view').screenshot() });
+    // the picture and its legend only: a warning left by an earlier step must not cover it
+    shots.push({ file: im.file, caption: im.caption, png: await page.locator('#view').screenshot({ style: '#warnings { visibility: hidden !important; }' }) });
   }
   return shots;
 }

@@ -3,6 +3,7 @@
 import type { RepetitionData, RepetitionRow } from './page-repetition';
 import { HEX_NO_GAIN, ROTATIONS, ROTATING } from './page-repetition';
 import { contrastGain } from '../registry/tiling';
+import { dist } from '../scene-params';
 
 export const REPETITION_TARGETS = {
   /** A cue is broken below this share of the plain repeat's strength above chance. */
@@ -64,7 +65,7 @@ function whyLines(d: RepetitionData): string[] {
     '',
     `- **tiling-histogram is not the closest in histogram**: its inverse table is exact only for unfiltered texels. At variation = 0 (three identical copies: ` +
       `only the tables act) it already has contrast ${list((w) => f3(w.histogramAt0.contrast))} and W1 ${list((w) => f2(w.histogramAt0.w1))} against the plain repeat; ` +
-      `magnified (distance 1, level 0) ${list((w) => `${f3(w.histogramMagnified.contrast)} / W1 ${f2(w.histogramMagnified.w1)}`)}. The hardware interpolates the ` +
+      `magnified (distance ${dist.min}, level 0) ${list((w) => `${f3(w.histogramMagnified.contrast)} / W1 ${f2(w.histogramMagnified.w1)}`)}. The hardware interpolates the ` +
       "Gaussianised values (bilinear, trilinear, anisotropic) and the table maps the interpolated value, which is not the interpolation of the mapped colours: a " +
       "non-linear map of a filtered value sharpens it (contrast above 1). Minified, the per-level table (the Deliot-Heitz prefilter, here the mean colour of the texels " +
       'whose filtered Gaussian value falls on each entry) can only give a conditional mean. The blending methods with blend=variance keep unblended areas that are exact ' +

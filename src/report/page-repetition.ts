@@ -7,6 +7,7 @@ import { luminance } from '../metrics/periodicity';
 import { downsample2, featureRecurrence, gridCue, nearLattice } from './cues';
 import { luminanceHistogram, wasserstein1 } from './histogram-distance';
 import { contrastGain } from '../registry/tiling';
+import { dist } from '../scene-params';
 import { show } from './page-common';
 import { REPEAT, VIEWS } from './types';
 import type { RepetitionData, RepetitionRow, RepetitionWhy } from './repetition-types';
@@ -105,7 +106,8 @@ export async function repetition(lab: Lab, draws: number): Promise<RepetitionDat
         const lum = luminance(img.data, img.width, img.height);
         return { contrast: std(lum) / ref.std, w1: wasserstein1(luminanceHistogram(lum), ref.hist) };
       };
-      const close = { ...base, dist: 1 };
+      // the closest the camera goes (a smaller distance is clamped to it, with a warning)
+      const close = { ...base, dist: dist.min };
       const ri = await show(lab, REPEAT, close);
       const repClose = luminance(ri.data, ri.width, ri.height);
       const closeRef = { std: std(repClose), hist: luminanceHistogram(repClose) };

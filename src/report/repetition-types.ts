@@ -23,7 +23,7 @@ export interface RepetitionRow {
 /** Per texture, what explains the targets that are missed (same view and measures as the rows). */
 export interface RepetitionWhy {
   texture: string;
-  /** tiling-histogram at variation = 0 (three identical copies, so only the tables act) and magnified (top view at distance 1). */
+  /** tiling-histogram at variation = 0 (three identical copies, so only the tables act) and magnified (top view at the closest distance, 1.5). */
   histogramAt0: { contrast: number; w1: number };
   histogramMagnified: { contrast: number; w1: number };
   /** tiling-hex with a stronger contrast gain than its default (0.7, Mikkelsen's for colour). */
