@@ -157,6 +157,18 @@ const rawUpload = (page, runs) =>
     return out;
   }, runs);
 
+/**
+ * When the GPU is through the page's first frame (performance.now() in the page): lab.ready settles
+ * when that frame is submitted, and a 1-pixel read of the canvas waits until it is done.
+ */
+const firstFrameDone = (page) =>
+  page.evaluate(async () => {
+    await window.lab.ready;
+    const gl = document.getElementById('view').getContext('webgl2');
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    return performance.now();
+  });
+
 /** Input event -> the frame after it is painted (the second animation frame after the event), ms. */
 async function inputLatency(page, act, samples) {
   await page.evaluate(() => {
@@ -198,24 +210,16 @@ try {
     // frame in flight: ~300 ms here before the new page's HTML is even parsed)
     const opened = [];
     const reloaded = [];
-    // lab.ready settles when the first frame is submitted; a 1-pixel read of the canvas waits until
-    // the GPU is through it (the baseline's draw ends the same way), so the old page is idle too
-    // when the next navigation starts
-    const firstFrameAt = () =>
-      page.evaluate(async () => {
-        await window.lab.ready;
-        const gl = document.getElementById('view').getContext('webgl2');
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-        return performance.now();
-      });
+    // until the GPU is through the first frame (the baseline's draw ends the same way), so the old
+    // page is idle too when the next navigation starts
     for (let i = 0; i < RUNS; i++) {
       await page.goto('about:blank');
       await page.goto(base + QUERY + `&t=${i}`);
       await page.waitForFunction(() => window.lab !== undefined);
-      opened.push(await firstFrameAt());
+      opened.push(await firstFrameDone(page));
       await page.goto(base + QUERY + `&t=${i}.5`);
       await page.waitForFunction(() => window.lab !== undefined);
-      reloaded.push(await firstFrameAt());
+      reloaded.push(await firstFrameDone(page));
     }
     const upload = await rawUpload(page, RUNS);
     const baseline = raw.map((r, i) => r + (upload[i] ?? 0));
@@ -325,14 +329,9 @@ try {
     for (const slug of slugs) {
       await big.goto(`${base}?technique=${slug}${process.env.BENCH_TYPING_QUERY ?? ''}`);
       await big.waitForFunction(() => window.lab !== undefined);
-      // typing into a loaded page: lab.ready settles when the first frame is submitted, and that
-      // frame is drawn whole (at 1070x602 on SwiftShader, over a second for the heavier techniques,
-      // during which every input waits); a 1-pixel read waits until the GPU is through it
-      await big.evaluate(async () => {
-        await window.lab.ready;
-        const gl = document.getElementById('view').getContext('webgl2');
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-      });
+      // typing into a loaded page: the first frame is drawn whole (at 1070x602 on SwiftShader, over
+      // a second for the heavier techniques, during which every input waits)
+      await firstFrameDone(big);
       // a comment line typed at the end of the file: compiles (debounced) to the same image
       await big.locator('#editor .cm-content').click();
       await big.keyboard.press('Control+End');
