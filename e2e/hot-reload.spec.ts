@@ -101,9 +101,13 @@ test('the app comes as one bundled module; a TypeScript save rebuilds it and rel
   await page.evaluate(() => {
     (window as unknown as { marker: number }).marker = 8;
   });
+  // wait for the page's load event, not by polling the marker: a poll's evaluate that meets the
+  // navigation throws 'Execution context was destroyed' (seen once in CI, stop 23)
+  const reloaded = page.waitForEvent('load', { timeout: 30_000 });
   restoreAll();
-  await expect.poll(mark, { timeout: 30_000 }).toBeUndefined();
+  await reloaded;
   await waitForLab(page);
+  expect(await mark()).toBeUndefined();
   expect(consoleErrors).toEqual([]);
 });
 
