@@ -174,6 +174,28 @@ test('lab.measure: fetches, GPU time by timer query growing with a heavier shade
   expect(consoleErrors).toEqual([]);
 });
 
+test('with time running a measurement renders one instant: its figures equal those of the page paused at that time', async ({ page, consoleErrors }) => {
+  test.setTimeout(180_000);
+  // biplanar: the sun moves with iTime, so images drawn at two times differ
+  await openLab(page, 'technique=biplanar&samples=2&size=240x135&gui=0');
+  await expect.poll(() => page.evaluate(() => window.lab?.state().time ?? 0)).toBeGreaterThan(0.3);
+  const figures = () => page.evaluate(async () => {
+    const m = await window.lab?.measure({ draws: 3 });
+    if (!m) throw new Error('no measurement');
+    const r = m.rows[0]?.reference;
+    return { time: m.time, psnr: r?.psnr, floor: r?.floor?.psnr, fetches: m.rows[0]?.fetches.mean, after: window.lab?.state().time ?? 0 };
+  });
+  const running = await figures();
+  expect(running.after, 'the page ran on during the measurement').toBeGreaterThan(running.time);
+  await page.evaluate((t) => window.lab?.set({ paused: true, time: t }), running.time);
+  const paused = await figures();
+  expect(paused.time).toBe(running.time);
+  // the same instant, the same numbers: the N/2 pass of the floor and the image were not drawn later
+  expect(running).toMatchObject({ psnr: paused.psnr, floor: paused.floor, fetches: paused.fetches });
+  expect(running.floor ?? 0).toBeGreaterThan(running.psnr ?? Infinity);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('bad input: unknown compare slug, N out of range, measuring over a compile error', async ({ page, consoleErrors }) => {
   await openLab(page, `technique=triplanar&compare=nope&samples=99&t=2&${SMALL}`);
   await expectRendered(page);

@@ -221,7 +221,11 @@ describe('Compositor', () => {
     const frames = Math.ceil(h / rows);
     expect(frames).toBeGreaterThan(1);
     const done: boolean[] = [];
-    for (let i = 0; i < frames; i++) done.push(compositor.draw());
+    // time running: the clock moves on every frame, and every strip still shows the instant it started at
+    for (let i = 0; i < frames; i++) {
+      done.push(compositor.draw());
+      scene.time += 0.25;
+    }
     expect(done).toEqual([...Array<boolean>(frames - 1).fill(false), true]);
     expect(compositor.progress).toBe(1);
     expect(pins.get('compositor')).toEqual([info('triplanar:ref')]);
@@ -229,6 +233,7 @@ describe('Compositor', () => {
     expect(strips).toHaveLength(frames);
     // each of the N x N rays filters its 1/N share of the pixel
     expect(strips.every((s) => s.target === 'target0' && s.uniforms.u_footprint === 1 / n && s.uniforms.u_refN === n)).toBe(true);
+    expect(strips.map((s) => s.uniforms.iTime)).toEqual(Array<number>(frames).fill(1));
     expect(strips[0]?.scissor).toEqual([0, h - rows, 200, rows]); // the top strip first
     expect(strips.map((s) => s.scissor?.[3] ?? 0).reduce((a, b) => a + b, 0)).toBe(h);
     // the plain image under the strips, once, before the first strip
@@ -238,10 +243,21 @@ describe('Compositor', () => {
     drawn.length = 0;
     expect(compositor.draw()).toBe(true);
     expect(drawn.map((d) => d.program)).toEqual(['blit']);
-    // a new time restarts it
+    // running on, it holds that image
+    scene.time = 9;
+    drawn.length = 0;
+    expect(compositor.draw()).toBe(true);
+    expect(drawn.map((d) => d.program)).toEqual(['blit']);
+    // paused, a new time restarts it, at that time
+    scene.paused = true;
     scene.time = 2;
     drawn.length = 0;
     expect(compositor.draw()).toBe(false);
+    expect(drawn.map((d) => d.program)).toEqual(['A', 'triplanar:ref', 'blit']);
+    expect(drawn.slice(0, 2).map((d) => d.uniforms.iTime)).toEqual([2, 2]);
+    drawn.length = 0;
+    scene.time = 3;
+    compositor.draw();
     expect(drawn.map((d) => d.program)).toEqual(['A', 'triplanar:ref', 'blit']);
   });
 
@@ -269,15 +285,21 @@ describe('Compositor', () => {
   it('view=noise: the reference at N, then at N/2 in a second target, then |R(N/2) - R(N)| as a heatmap', () => {
     const h = 100;
     const n = 4;
-    const { compositor, drawn, diffs } = setup({ params: { quality: 'reference', samples: n, view: 'noise', gain: 8 }, height: h });
+    const { compositor, drawn, diffs, scene } = setup({ params: { quality: 'reference', samples: n, view: 'noise', gain: 8 }, height: h });
     const frames = Math.ceil(h / referenceStripRows(h, n)) + Math.ceil(h / referenceStripRows(h, n / 2));
     const done: boolean[] = [];
-    for (let i = 0; i < frames; i++) done.push(compositor.draw());
+    // time running: the clock moves on every frame, and every strip still shows the instant it started at
+    for (let i = 0; i < frames; i++) {
+      done.push(compositor.draw());
+      scene.time += 0.25;
+    }
     expect(done).toEqual([...Array<boolean>(frames - 1).fill(false), true]);
     const strips = drawn.filter((d) => d.program === 'triplanar:ref');
     expect(new Set(strips.map((s) => `${s.target} N=${String(s.uniforms.u_refN)}`))).toEqual(new Set(['target0 N=4', 'target1 N=2']));
     // the reference draws the shaded image: 'noise' is the app's view, not the shader's
     expect(strips.every((s) => s.view === 'shaded')).toBe(true);
+    // both passes at the one instant: N/2 against N measures the noise, not the clock's motion
+    expect(new Set(strips.map((s) => s.uniforms.iTime))).toEqual(new Set([1]));
     expect(diffs).toHaveLength(1);
     expect(diffs[0]?.slice(0, 3)).toEqual([{ name: 'target0.texture' }, { name: 'target1.texture' }, 8]);
     expect(compositor.progress).toBe(1);

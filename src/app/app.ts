@@ -283,6 +283,7 @@ export class App {
       params: this.params,
       compare: this.compositor.compare,
       time: this.clock.time,
+      paused: this.clock.paused,
       width: r.width,
       height: r.height,
       channelGeneration: this.channels.generation,

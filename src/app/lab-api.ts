@@ -219,7 +219,7 @@ export function createLab(app: App, renderer: string): Lab {
         const info = app.programs.current?.info;
         if (!info) throw new Error('no program');
         const { width, height } = app.canvas;
-        const o = checkReferenceRequest(opts, app.params, width, height);
+        const o = checkReferenceRequest(opts, app.params, width, height, app.clock.time);
         return referenceImage(measureHost(app), { info, tech: app.tech, params: app.params }, { width, height }, o);
       });
     },

@@ -15,7 +15,7 @@ import type { SourceError } from '../shaders/includes';
 import { type Technique, findTechnique } from '../techniques';
 import type { DrawCallFor, ProgramRun } from './program-run';
 import type { Programs } from './programs';
-import { type ReferenceImage, referenceImage } from './reference';
+import { type ReferenceImage, frozenAt, referenceImage } from './reference';
 
 /** Renders a run offscreen and reads it back (bottom-up rows); undefined when there is nothing to draw. */
 export type RenderOffscreen = (overrides: Record<string, unknown>, run?: ProgramRun) => Uint8Array | undefined;
@@ -164,6 +164,10 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
   const owner = {};
   const gl = host.gl;
   const { width, height } = scene;
+  // every image of one measurement shows the same instant: with time running the page's clock moves
+  // on while the measurement draws (seconds, on a software renderer)
+  const at = frozenAt(scene.time);
+  const render: RenderOffscreen = (o, r) => host.renderOffscreen({ ...at, ...o }, r);
   const target = new RenderTarget(gl);
   try {
     const runs = techs.map((t) => runFor(host, owner, t, scene.params, opts.params?.[t.slug]));
@@ -174,7 +178,7 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
     const all = [untextured, ...runs, ...extra, ...withCounters];
     target.ensure(width, height);
     const timer = new GpuTimer(gl);
-    const calls = all.map((r) => host.drawCall({}, r));
+    const calls = all.map((r) => host.drawCall(at, r));
     const draws = calls.map((c) => () => {
       if (c) host.drawer.draw(c, target.framebuffer);
     });
@@ -182,21 +186,21 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
     const base = times[0] ?? summarize([]);
     const oneFetch = baseline ? times[all.findIndex((r) => r.tech.slug === baseline.slug)] : undefined;
     const n = Math.round(Number(scene.params.samples ?? 8));
-    const images: Uint8Array[] = runs.map((r) => host.renderOffscreen({}, r) ?? new Uint8Array(0));
+    const images: Uint8Array[] = runs.map((r) => render({}, r) ?? new Uint8Array(0));
     const rows: MeasureRow[] = [];
     for (const [i, r] of runs.entries()) {
       const gpu = times[i + 1] ?? summarize([]);
       const row: MeasureRow = {
         technique: r.tech.slug,
         title: r.tech.title,
-        fetches: fetchStats(host.renderOffscreen, counted(host, owner, r)),
+        fetches: fetchStats(render, counted(host, owner, r)),
         gpu,
         vsUntextured: gpu.medianMs / Math.max(base.medianMs, 1e-6),
         instrumented: withCounters[i] ? instrumentedTiming(times[1 + runs.length + extra.length + i], gpu) : undefined,
         vsOneFetch: oneFetch ? gpu.medianMs / Math.max(oneFetch.medianMs, 1e-6) : undefined,
       };
       if (opts.reference !== false) {
-        const ref = await referenceImage(host, r, { width, height }, { n, pinOwner: owner });
+        const ref = await referenceImage(host, r, { width, height }, { n, pinOwner: owner, time: scene.time });
         const img = images[i] ?? new Uint8Array(0);
         const half = ref.noise?.image;
         row.reference = {
@@ -210,13 +214,12 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
     }
     const [ia, ib] = images;
     const ab = runs.length >= 2 && ia && ib ? { a: runs[0]?.tech.slug ?? '', b: runs[1]?.tech.slug ?? '', psnr: psnr(ia, ib), ssim: ssim(ia, ib, width, height) } : undefined;
-    const end = host.scene(); // the page kept running meanwhile: its time now
     return {
       renderer: rendererName(gl),
       method: timer.method,
       size: { width, height },
-      view: String(end.params.view ?? 'shaded'),
-      time: end.time,
+      view: String(scene.params.view ?? 'shaded'),
+      time: scene.time, // every image was drawn at this instant (the page may have run on meanwhile)
       referenceN: n,
       untextured: base,
       rows,

@@ -6,7 +6,7 @@ import type { ParamValues } from '../params';
 import type { Technique } from '../techniques';
 import type { Target } from './offscreen-target';
 import type { DrawCallFor, ProgramRun } from './program-run';
-import { halfN, referenceMode, referenceParams, referenceProgress, referenceStripRows, referenceUniforms, startProgress, stepProgress } from './reference';
+import { frozenAt, halfN, referenceMode, referenceParams, referenceProgress, referenceStripRows, referenceUniforms, startProgress, stepProgress } from './reference';
 
 type Scissor = readonly [number, number, number, number];
 
@@ -31,6 +31,8 @@ export interface ReferenceScene {
   tech: Technique;
   params: ParamValues;
   time: number;
+  /** Time stands still: a new time (a scrub, a step) is a new image. Running, the image holds the instant it started at. */
+  paused?: boolean;
   width: number;
   height: number;
   channelGeneration: number;
@@ -47,6 +49,8 @@ export class ReferenceView {
   private readonly half: Strips = { target: undefined, row: 0 };
   private diff: ReturnType<ReferenceViewDeps['createDiff']> | undefined;
   private key = '';
+  /** The scene time the image is rendered at (every strip at the same instant). */
+  private at = 0;
   private strip = 0;
   /** 0..1 of the strips this image needs. */
   progress = 1;
@@ -63,28 +67,33 @@ export class ReferenceView {
     const n = Math.max(1, Math.round(Number(scene.params.samples ?? 8)));
     const noise = scene.params.view === 'noise';
     const params = referenceParams(mode, scene.params);
-    const call = run && drawCall(referenceUniforms(mode, n), { ...run, params });
-    const callHalf = noise && run ? drawCall(referenceUniforms(mode, halfN(n)), { ...run, params }) : undefined;
+    // with time running a restart per frame would never finish: the image holds the instant it
+    // started at (its progress label says which); paused, a new time is a new image
+    const key = JSON.stringify([this.deps.version(), scene.channelGeneration, scene.tech.slug, scene.params, scene.paused ? scene.time : 'running', w, h]);
+    const restart = key !== this.key;
+    const at = frozenAt(restart ? scene.time : this.at);
+    const call = run && drawCall({ ...at, ...referenceUniforms(mode, n) }, { ...run, params });
+    const callHalf = noise && run ? drawCall({ ...at, ...referenceUniforms(mode, halfN(n)) }, { ...run, params }) : undefined;
     if (!call) {
       const plain = drawCall();
       if (plain) drawer.draw(plain);
       return true;
     }
     this.deps.pin(call.info);
-    const key = JSON.stringify([this.deps.version(), scene.channelGeneration, scene.tech.slug, scene.params, scene.time, w, h]);
     this.full.target ??= this.deps.createTarget();
     const resized = this.full.target.ensure(w, h);
     if (noise) (this.half.target ??= this.deps.createTarget()).ensure(w, h);
-    if (resized || key !== this.key) {
-      const plain = drawCall({}, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
+    if (resized || restart) {
+      const plain = drawCall(at, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
       if (!plain) return true;
       this.key = key;
+      this.at = Number(at.iTime);
       this.full.row = h;
       this.half.row = noise ? h : 0;
       this.strip = 0;
       drawer.draw(plain, this.full.target.framebuffer); // the plain image until the strips cover it
       this.strips = Math.ceil(h / referenceStripRows(h, n)) + (noise ? Math.ceil(h / referenceStripRows(h, halfN(n))) : 0);
-      startProgress(`${mode}, ${n}×${n} rays${noise ? ` + ${halfN(n)}×${halfN(n)} for the noise view` : ''}`, this.strips);
+      startProgress(`${mode}, ${n}×${n} rays${noise ? ` + ${halfN(n)}×${halfN(n)} for the noise view` : ''}${scene.paused ? '' : ` at t = ${scene.time.toFixed(2)} s (time runs on; pause to follow it)`}`, this.strips);
     }
     if (this.full.row > 0) this.step(this.full, call, h, n);
     else if (callHalf && this.half.row > 0) this.step(this.half, callHalf, h, halfN(n));

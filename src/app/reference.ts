@@ -138,6 +138,8 @@ interface Pass {
   /** Strips drawn before this pass (of one progress bar over both passes). */
   base: number;
   crop?: Crop;
+  /** Uniforms that hold the scene still (iTime): both passes of one reference see the same instant. */
+  at: Record<string, unknown>;
 }
 
 /**
@@ -148,7 +150,7 @@ interface Pass {
 async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner: object): Promise<Uint8Array> {
   const built = compileReference(host, run.tech, run.params.view);
   if (!built.info) throw new Error(`the reference of ${run.tech.slug} does not compile`);
-  const call = host.drawCall(referenceUniforms(pass.mode, pass.n), { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
+  const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
   if (!call) throw new Error('nothing to draw');
   const target = new RenderTarget(host.gl);
   const before = host.programs.pinnedBy(pinOwner);
@@ -191,6 +193,13 @@ export interface ReferenceOptions {
   crop?: Crop;
   /** Who pins the reference programs while they draw (a measurement passes its own owner). */
   pinOwner?: object;
+  /** The scene time to render at: the page's time when the reference starts (it may keep running meanwhile). */
+  time: number;
+}
+
+/** Uniform overrides that hold Shadertoy's clock at `time`: every draw of one measurement sees the same instant. */
+export function frozenAt(time: number): Record<string, unknown> {
+  return { iTime: time, iChannelTime: [time, time, time, time] };
 }
 
 /** The reference of a run; with `noise` (default) also the N/2 one and the difference between them. */
@@ -205,9 +214,12 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
   const strips = first + (withNoise ? stripCount(height, h, opts.crop) : 0);
   startProgress(`${mode} of ${run.tech.slug}, ${n}×${n} rays${withNoise ? ` + ${h}×${h} for its noise` : ''}`, strips);
   try {
-    const data = await render(host, run, { mode, n, base: 0, crop: opts.crop }, owner);
+    // with time running the page's clock moves on between strips: both passes render the instant
+    // the reference started at, or N/2 against N would measure the sun's motion, not the noise
+    const at = frozenAt(opts.time);
+    const data = await render(host, run, { mode, n, base: 0, crop: opts.crop, at }, owner);
     if (!withNoise) return { width, height, mode, n, data };
-    const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop }, owner);
+    const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop, at }, owner);
     const db = psnr(image, data);
     return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db) } };
   } finally {
@@ -224,7 +236,7 @@ export interface ReferenceRequest {
 }
 
 /** A request checked against the canvas size: bad input throws a message that says what is allowed. */
-export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<ParamValues>, width: number, height: number): ReferenceOptions {
+export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<ParamValues>, width: number, height: number, time: number): ReferenceOptions {
   const n = Number(r.samples ?? params.samples ?? 8);
   if (!Number.isFinite(n) || n < 1 || n > 64) throw new Error('lab.reference: samples must be 1..64');
   const mode = r.quality ?? (params.quality === 'brute' ? 'brute' : 'reference');
@@ -238,5 +250,5 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
   if (c !== undefined && !(Array.isArray(c) && c.length === 4 && inside(c))) {
     throw new Error(`lab.reference: crop must be [x, y, width, height] in whole pixels inside ${width}x${height}`);
   }
-  return { n, mode, noise: r.noise, crop: c as Crop | undefined };
+  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time };
 }
