@@ -19,6 +19,12 @@ test('moving a slider changes the pixels', async ({ page, consoleErrors }) => {
   const after = await captureCanvas(page);
   expect(meanAbsDiff(before, after)).toBeGreaterThan(0.5);
   await expect(page).toHaveURL(/k=1/);
+  // the panel's technique picker moves the address bar too: a reload or a shared link keeps it
+  await page.locator('.lil-gui .lil-controller', { hasText: 'technique' }).first().locator('select').selectOption({ label: 'Biplanar mapping' });
+  await expect(page).toHaveURL(/technique=biplanar(&|$)/);
+  await page.reload();
+  await page.evaluate(() => window.lab?.ready);
+  expect(await page.evaluate(() => window.lab?.state().technique)).toBe('biplanar');
   expect(consoleErrors).toEqual([]);
 });
 

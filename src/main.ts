@@ -126,6 +126,7 @@ function main(): void {
     panel.rebuild();
     editor?.refresh();
     refreshLegend();
+    urlChanged(); // the panel's technique picker and an import change the technique without a state event
   };
   app.events.sources = () => editor?.refresh();
   app.events.messages = refreshMessages;
