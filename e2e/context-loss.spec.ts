@@ -48,6 +48,11 @@ async function loseAndRestore(page: Page): Promise<void> {
 test('context loss: the page says so and restores programs, textures and state, 20 times without growth', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
   await page.addInitScript(COUNT_GL);
+  // WebGL reports a call it refuses as a console warning ("WebGL: INVALID_ENUM: beginQuery: ...")
+  const glWarnings: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'warning' && /WebGL|INVALID|not enabled|query/i.test(m.text())) glWarnings.push(m.text());
+  });
   await openLab(page, 'technique=biplanar&t=2&k=20&compare=tiling-offset&split=0.3&size=320x180&gui=0');
   const state = await page.evaluate(() => window.lab?.state());
   const image = await captureCanvas(page);
@@ -74,6 +79,10 @@ test('context loss: the page says so and restores programs, textures and state, 
   expect(await page.evaluate(() => window.lab?.state())).toEqual(state);
   expect(meanAbsDiff(image, await captureCanvas(page))).toBe(0);
   expect(await page.evaluate(() => window.lab?.errors())).toEqual([]);
+  // the frames' GPU clock works again (it sizes strips and the frame budget): frames are timed, no refused call
+  await page.evaluate(() => window.lab?.set({ paused: false }));
+  await expect.poll(() => page.evaluate(() => window.lab?.frameStats().frameMs ?? 0), { timeout: 30_000 }).toBeGreaterThan(0);
+  expect(glWarnings.slice(0, 3)).toEqual([]);
   await expectRendered(page);
   expect(consoleErrors).toEqual([]);
 });

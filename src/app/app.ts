@@ -93,7 +93,7 @@ export class App {
   /** At most one frame in flight on the GPU (app/frame-pacing.ts). */
   readonly pacer: FramePacer;
   /** GPU time of each submitted frame, for sizing strips (gl/frame-clock.ts). */
-  private readonly gpuClock: FrameGpuClock;
+  private gpuClock: FrameGpuClock;
   /** What frames cost at any size, from the submissions drawn (app/frame-cost.ts). */
   private readonly cost = new FrameCost();
   /** Pixels the previous submission shaded (Compositor.shaded), for the wall-time estimate. */
@@ -245,6 +245,8 @@ export class App {
     this.compositor.split = split;
     this.pacer.clear();
     this.gpuClock.clear();
+    // extensions must be asked for again on a restored context: the old timer's enums are refused
+    this.gpuClock = new FrameGpuClock(this.gl);
     this._lost = false;
     this.rebuild();
   }
