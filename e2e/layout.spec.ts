@@ -57,6 +57,13 @@ for (const [w, h] of WINDOWS) {
     if (w < 600) {
       expect(canvas.width, 'phone: full width').toBeGreaterThanOrEqual(0.9 * w);
       expect(canvas.y, 'phone: canvas first').toBeLessThan(1);
+      // with the code editor opened too: the canvas still leads, the editor follows it
+      if (await page.locator('#editor').isHidden()) await page.locator('#panel .lil-title').first().click();
+      if (await page.locator('#editor').isHidden()) await page.locator('#panel').getByRole('button', { name: 'show / hide code editor', exact: true }).click();
+      await expect(page.locator('#editor')).toBeVisible();
+      await page.evaluate(() => window.scrollTo(0, 0)); // the click scrolled down to the panel
+      const [cv, ed] = [await boxOf(page, '#view'), await boxOf(page, '#editor')];
+      expect([cv?.y, (ed?.y ?? 0) >= (cv?.y ?? 0) + (cv?.height ?? 0) - 1], 'phone, editor open: canvas first, the editor below it').toEqual([0, true]);
     }
     if (w >= 1200) await expect(page.locator('#editor')).toBeVisible(); // open by default there, and still the canvas leads
     const size = await page.evaluate(() => window.lab?.state().size);
