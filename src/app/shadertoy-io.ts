@@ -30,6 +30,10 @@ export async function importInto(app: App, text: unknown): Promise<string> {
     throw new Error(`The imported shader does not compile here:\n${errs || 'unknown compile error'}`);
   }
   app.setTechnique(tech.slug);
+  // the imported shader's own bindings (and filter), not those carried over from the technique before it
+  const own: Record<string, unknown> = Object.fromEntries(parsed.shader.channels.map((c) => [`ch${c.channel}`, tech.params.find((p) => p.name === `ch${c.channel}`)?.default]));
+  if (parsed.shader.channels[0]?.filter) own.filter = parsed.shader.channels[0].filter;
+  if (Object.keys(own).length > 0) app.setParams(own);
   const mapped = parsed.shader.channels.map((c) => `iChannel${c.channel} ← ${c.texture}`).join(', ');
   if (mapped) app.warn(`imported "${parsed.shader.name}": channels bound to our textures (${mapped}); change them under Texture`);
   await app.nextFrame();
