@@ -98,6 +98,8 @@ test('mouse drag orbits the camera and the wheel zooms', async ({ page, consoleE
   const after = await page.evaluate(() => window.lab?.state().params);
   expect(after?.yaw).not.toBe(before?.yaw);
   expect(after?.pitch).not.toBe(before?.pitch);
+  // at most three decimals, as the panel and the address bar show them (a wheel step gave 5.556136655112884)
+  for (const k of ['yaw', 'pitch', 'dist']) expect(String(after?.[k]), k).toMatch(/^-?\d+(\.\d{1,3})?$/);
   await expectRendered(page);
   expect(consoleErrors).toEqual([]);
 });

@@ -456,6 +456,8 @@ export class App {
     if (d.yaw !== undefined && typeof p.yaw === 'number') v.yaw = ((((p.yaw + d.yaw + 180) % 360) + 360) % 360) - 180;
     if (d.pitch !== undefined && typeof p.pitch === 'number') v.pitch = clamp('pitch', p.pitch + d.pitch);
     if (d.zoom !== undefined && typeof p.dist === 'number') v.dist = clamp('dist', p.dist * d.zoom);
+    // three decimals: what the panel and the address bar show (a wheel step is ~0.15% of the distance)
+    for (const k of Object.keys(v)) v[k] = Math.round((v[k] ?? 0) * 1000) / 1000;
     if (Object.keys(v).length > 0) this.setParams(v);
   }
 
