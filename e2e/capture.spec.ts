@@ -164,7 +164,8 @@ test('lab.record png-zip: 60 PNGs, frame i is the lab at t0 + i/30', async ({ pa
   const T0 = 1.5;
   await openLab(page, `technique=triplanar&t=${T0}&size=320x180&gui=0`);
   await installB64(page);
-  const b64 = await page.evaluate(async () => window.b64?.(await (window.lab?.record({ fps: 30, seconds: 2, width: 320, height: 180, format: 'png-zip' }) ?? Promise.reject(new Error('no lab')))));
+  // no size given: the canvas's, as for a screenshot (320x180 here)
+  const b64 = await page.evaluate(async () => window.b64?.(await (window.lab?.record({ fps: 30, seconds: 2, format: 'png-zip' }) ?? Promise.reject(new Error('no lab')))));
   const files = unzipSync(new Uint8Array(Buffer.from(b64 ?? '', 'base64')));
   const names = Object.keys(files).sort();
   expect(names.length).toBe(60);

@@ -115,7 +115,7 @@ test('a Shadertoy JSON with a Common part imports and runs at once; so does plai
   // a channel bound to another of Shadertoy's textures: the import runs with the binding it names
   // (not the texture the technique before it had on that channel)
   const abstract = JSON.stringify({ Shader: { info: { name: 'Abstract test' }, renderpass: [{ type: 'image', code: 'void mainImage(out vec4 o, in vec2 p) { o = texture(iChannel0, p / iResolution.xy); }', inputs: [{ ctype: 'texture', channel: 0, src: '/media/a/52d2a8f514c4fd2d9866587f4d7b2a5bfa1a11a0e772077d7682deb8b3b517e5.jpg' }] }] } });
-  await page.evaluate(() => window.lab?.set({ technique: 'triplanar', ch0: 'stones' }));
+  await page.evaluate(() => window.lab?.set({ technique: 'triplanar', params: { ch0: 'stones' } }));
   await page.evaluate((j) => window.lab?.importShadertoy(j), abstract);
   const said = await page.locator('#warnings').textContent();
   const bound = await page.evaluate(() => window.lab?.state().params.ch0);

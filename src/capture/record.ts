@@ -17,8 +17,9 @@ export type RecordFormat = 'png-zip' | 'webm';
 export interface RecordOptions {
   fps: number;
   seconds: number;
-  width: number;
-  height: number;
+  /** Frame size (default: the canvas's drawing-buffer size, like a screenshot). */
+  width?: number;
+  height?: number;
   format: RecordFormat;
   /** WebM codec (default vp9; vp8 where the browser cannot encode VP9). */
   codec?: 'vp9' | 'vp8';
@@ -34,7 +35,7 @@ export const MAX_FRAMES = 36_000;
 /** Largest recorded frame side: WebCodecs' VP9 encoders commonly stop at 4K. */
 export const MAX_RECORD_SIDE = 4096;
 
-export function checkRecord(o: RecordOptions): number {
+export function checkRecord(o: RecordOptions & { width: number; height: number }): number {
   const fps = Number(o.fps);
   const seconds = Number(o.seconds);
   if (!Number.isFinite(fps) || fps < 1 || fps > 240) throw new Error(`fps must be from 1 to 240 (got ${String(o.fps)})`);
@@ -109,7 +110,8 @@ async function webCodecsSink(width: number, height: number, fps: number, codec: 
   };
 }
 
-export async function record(app: App, o: RecordOptions): Promise<Blob> {
+export async function record(app: App, opts: RecordOptions): Promise<Blob> {
+  const o = { ...opts, width: opts.width ?? app.canvas.width, height: opts.height ?? app.canvas.height };
   const frames = checkRecord(o);
   const { width, height, fps } = o;
   const limit = drawableLimit(app.drawer.gl);
