@@ -108,7 +108,7 @@ function main(): void {
     },
   }, byId('panel'));
   const openSavedPng = (): void =>
-    pickOneFile('image/png', (f) => void openImageFile(f, () => app.warn(`${f.name}: no view saved in this PNG (load it as a texture with "load image…")`), (m) => app.warn(m)));
+    pickOneFile('image/png', (f) => void openImageFile(f, (png) => app.warn(png ? `${f.name}: no view saved in this PNG (load it as a texture with "load image…")` : `${f.name}: not a PNG file (a saved view is a PNG saved by this lab)`), (m) => app.warn(m)));
   addCaptureControls(panel, app, byId('capture'), openSavedPng);
   watchPageDrops(dropImage);
   const layout = startLayout(app, byId('stage'), editorEl, byId('panel'), () => panel.gui.close());

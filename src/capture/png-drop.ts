@@ -13,7 +13,7 @@ export function reopen(search: string, hash: string): void {
   if (same) window.location.reload();
 }
 
-export async function openImageFile(file: Blob, asTexture: () => void, warn: (m: string) => void, go: typeof reopen = reopen): Promise<Opened> {
+export async function openImageFile(file: Blob, asTexture: (png: boolean) => void, warn: (m: string) => void, go: typeof reopen = reopen): Promise<Opened> {
   let bytes: Uint8Array;
   try {
     bytes = new Uint8Array(await file.arrayBuffer());
@@ -23,7 +23,7 @@ export async function openImageFile(file: Blob, asTexture: () => void, warn: (m:
   }
   const v = savedView(bytes);
   if (v.ok === 'none') {
-    asTexture();
+    asTexture(v.png);
     return 'texture';
   }
   if (v.ok === false) {

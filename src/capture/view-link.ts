@@ -12,8 +12,8 @@ export const MAX_VIEW_LINK = MAX_SHARE_CHARS + 8192;
 export type SavedView =
   | { ok: true; search: string; hash: string }
   | { ok: false; message: string }
-  /** A PNG without our chunk, or no PNG at all: an ordinary image. */
-  | { ok: 'none' };
+  /** A PNG without our chunk, or no PNG at all (`png` false): an ordinary image. */
+  | { ok: 'none'; png: boolean };
 
 const refuse = (why: string): SavedView => ({ ok: false, message: `This PNG's saved view was not opened: ${why}.` });
 
@@ -40,12 +40,12 @@ export function viewFromLink(link: string): SavedView {
 /** The view saved in a PNG file's bytes. */
 export function savedView(bytes: Uint8Array): SavedView {
   const r = readPngTexts(bytes);
-  if (r.ok === 'not-png') return { ok: 'none' };
+  if (r.ok === 'not-png') return { ok: 'none', png: false };
   if (r.ok === false) {
     // a damaged PNG that is not ours goes on to the texture loader, which says it cannot decode it
     const t = new TextDecoder('latin1').decode(bytes.subarray(0, Math.min(bytes.length, 1 << 20)));
-    return t.includes(`${VIEW_KEY}\0`) ? refuse(r.message) : { ok: 'none' };
+    return t.includes(`${VIEW_KEY}\0`) ? refuse(r.message) : { ok: 'none', png: true };
   }
   const link = r.texts.get(VIEW_KEY);
-  return link === undefined ? { ok: 'none' } : viewFromLink(link);
+  return link === undefined ? { ok: 'none', png: true } : viewFromLink(link);
 }

@@ -53,6 +53,8 @@ describe(`savedView: ${N} fuzzed PNGs (seed ${SEED})`, () => {
     }
     const ok = savedView(encodePng(4, 4, PIXELS, { [VIEW_KEY]: 'http://other.host:99/x/?technique=triplanar&t=2' }));
     expect(ok).toEqual({ ok: true, search: '?technique=triplanar&t=2', hash: '' });
-    expect(savedView(encodePng(4, 4, PIXELS, { Software: 'something else' }))).toEqual({ ok: 'none' });
+    expect(savedView(encodePng(4, 4, PIXELS, { Software: 'something else' }))).toEqual({ ok: 'none', png: true });
+    // not a PNG at all (the page says "not a PNG file", not "no view saved in this PNG")
+    expect(savedView(new TextEncoder().encode('just some text'))).toEqual({ ok: 'none', png: false });
   });
 });
