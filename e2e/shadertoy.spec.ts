@@ -155,7 +155,15 @@ test('the import dialog shows the message for a bad paste', async ({ page, conso
   await page.locator('dialog textarea').fill('{"Shader": {"renderpass": 5}}');
   await page.locator('dialog').getByRole('button', { name: 'import' }).click();
   await expect(page.locator('dialog .message')).toContainText('renderpass');
+  // code that does not compile: the warning over the canvas names the error too, not only "does not compile here:"
+  await page.locator('dialog textarea').fill('void mainImage(out vec4 o, in vec2 p) { o = vec4(undefinedThing); }');
+  await page.locator('dialog').getByRole('button', { name: 'import' }).click();
+  await expect(page.locator('dialog .message')).toContainText('undefinedThing');
+  await expect(page.locator('#warnings')).toContainText(/import failed: .*undefinedThing/);
   await page.locator('dialog').getByRole('button', { name: 'cancel' }).click();
+  // the fetch heatmap's legend: its last swatch stands for the top of the scale and anything above it
+  await page.evaluate(() => window.lab?.set({ params: { view: 'fetches' } }));
+  await expect(page.locator('#legend')).toContainText('10 or more');
   await expectRendered(page);
   expect(consoleErrors).toEqual([]);
 });

@@ -70,7 +70,8 @@ function main(): void {
   };
   const importText = (text: string): Promise<string> =>
     importInto(app, text).catch((e: Error) => {
-      app.warn(`import failed: ${e.message.split('\n')[0] ?? ''}`);
+      // the message and its first compile error (the dialog shows them all)
+      app.warn(`import failed: ${e.message.split('\n').slice(0, 2).join(' ')}`);
       throw e;
     });
   // a dropped PNG the lab saved reopens its view; any other image goes to iChannel0

@@ -39,7 +39,7 @@ export function showLegend(el: HTMLElement, view: string, texture: { width: numb
       const a = HEAT_STOPS[i] ?? [0, 0, 0];
       const b = HEAT_STOPS[i + 1] ?? a;
       const f = s - i;
-      el.append(swatch(css(a.map((v, j) => v + ((b[j] ?? v) - v) * f), 255), String(n)));
+      el.append(swatch(css(a.map((v, j) => v + ((b[j] ?? v) - v) * f), 255), n === HEAT_MAX ? `${n} or more` : String(n)));
     }
   } else if (view === 'diff' || view === 'noise') {
     // noise: the reference's own error, |R(N/2) − R(N)|, drawn like the difference view
