@@ -216,5 +216,12 @@ test('bad input: unknown compare slug, N out of range, measuring over a compile 
   expect(same(good, await captureCanvas(page))).toBe(0);
   await page.evaluate(() => window.lab?.revert('techniques/triplanar.glsl'));
   expect(await page.evaluate(() => window.lab?.errors())).toEqual([]);
+  // the same through the Measure button: its refusal goes away once the error is fixed
+  await openLab(page, 'technique=triplanar&t=2&samples=2&size=240x135');
+  await page.evaluate(() => window.lab?.edit('techniques/triplanar.glsl', 'void mainImage(out vec4 c, in vec2 p) { c = oops; }'));
+  await page.getByText('Measure', { exact: true }).click();
+  await expect(page.locator('#measure')).toContainText('Fix the compile error first');
+  await page.evaluate(() => window.lab?.revert('techniques/triplanar.glsl'));
+  await expect(page.locator('#measure')).toBeHidden();
   expect(consoleErrors).toEqual([]);
 });

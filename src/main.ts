@@ -104,7 +104,11 @@ function main(): void {
       showMeasurement(el, 'measuring… (GPU timing, then the reference image strip by strip)');
       app.atFullResolution(() => measure(measureHost(app))).then(
         (m) => showMeasurement(el, m),
-        (e: Error) => showMeasurement(el, `Measure: ${e.message}`),
+        (e: Error) => {
+          showMeasurement(el, `Measure: ${e.message}`);
+          // refused over a compile error: the message goes once the error is fixed (refreshMessages)
+          if (app.errors().length > 0) el.dataset.untilCompiled = '1';
+        },
       );
     },
   }, byId('panel'));
@@ -119,6 +123,11 @@ function main(): void {
   const refreshLegend = (): void =>
     showLegend(legend, String(app.params.view ?? 'shaded'), app.channels.resolve(0, app.params.ch0 as string | undefined), Number(app.params.gain ?? 8), app.tech.weightsLegend);
   const refreshMessages = (): void => {
+    const measureEl = byId('measure');
+    if (measureEl.dataset.untilCompiled && app.errors().length === 0) {
+      measureEl.hidden = true;
+      delete measureEl.dataset.untilCompiled;
+    }
     showErrors(byId('errors'), app.errors());
     showWarnings(byId('warnings'), app.warnings, () => app.clearWarnings());
     editor?.mark();

@@ -6,6 +6,7 @@ import { copyText } from './dialogs';
 export function showMeasurement(el: HTMLElement, m: Measurement | string): void {
   el.replaceChildren();
   el.hidden = false;
+  delete el.dataset.untilCompiled; // set again by the caller for a refusal that a fixed compile ends
   const close = document.createElement('button');
   close.textContent = 'close';
   close.addEventListener('click', () => (el.hidden = true));
