@@ -62,6 +62,14 @@ test('view=diff shows |A − B| as a heatmap: dark where equal, bright where not
   await page.evaluate(() => window.lab?.set({ compare: 'tiling-voronoi' }));
   await expectRendered(page);
   await expect(page.locator('.ab-label').first()).toContainText('|A − B|');
+  await expect(page.locator('#legend')).toContainText('/ 255');
+  // without B the view is the shaded image: the legend says what it waits for, not a scale
+  await page.evaluate(() => window.lab?.set({ compare: null }));
+  await expect(page.locator('#legend')).toContainText('no technique B');
+  await expect(page.locator('#legend')).not.toContainText('/ 255');
+  // view=noise likewise without quality=reference
+  await page.evaluate(() => window.lab?.set({ params: { view: 'noise' } }));
+  await expect(page.locator('#legend')).toContainText('shown with quality = reference or brute');
   expect(consoleErrors).toEqual([]);
 });
 

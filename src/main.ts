@@ -121,7 +121,10 @@ function main(): void {
   const urlChanged = syncUrl(app);
   const legend = byId('legend');
   const refreshLegend = (): void =>
-    showLegend(legend, String(app.params.view ?? 'shaded'), app.channels.resolve(0, app.params.ch0 as string | undefined), Number(app.params.gain ?? 8), app.tech.weightsLegend);
+    showLegend(legend, String(app.params.view ?? 'shaded'), app.channels.resolve(0, app.params.ch0 as string | undefined), Number(app.params.gain ?? 8), app.tech.weightsLegend, {
+      compare: app.compositor.compare !== undefined,
+      reference: app.params.quality === 'reference' || app.params.quality === 'brute',
+    });
   const refreshMessages = (): void => {
     const measureEl = byId('measure');
     if (measureEl.dataset.untilCompiled && app.errors().length === 0) {

@@ -18,10 +18,29 @@ function swatch(color: string, label: string): HTMLElement {
   return row;
 }
 
-export function showLegend(el: HTMLElement, view: string, texture: { width: number; height: number } | undefined, gain = 8, weights: WeightsLegend = PROJECTION): void {
+/** What the difference and noise views need from the rest of the page to show anything of their own. */
+export interface LegendContext {
+  /** A technique B is chosen (view=diff shows |A − B|). */
+  compare: boolean;
+  /** quality is reference or brute (view=noise shows the reference's own noise). */
+  reference: boolean;
+}
+
+export function showLegend(el: HTMLElement, view: string, texture: { width: number; height: number } | undefined, gain = 8, weights: WeightsLegend = PROJECTION, context: LegendContext = { compare: true, reference: true }): void {
   el.replaceChildren();
   const title = document.createElement('div');
   title.className = 'head';
+  // without its other half the view shows the shaded image: say what it waits for, not a scale
+  const missing = view === 'diff' && !context.compare ? 'no technique B: choose one under "compare with (B)"; meanwhile the shaded image'
+    : view === 'noise' && !context.reference ? 'shown with quality = reference or brute (View folder); meanwhile the shaded image' : undefined;
+  if (missing) {
+    title.textContent = view === 'diff' ? 'max channel |A − B|' : 'reference noise';
+    const p = document.createElement('div');
+    p.textContent = missing;
+    el.append(title, p);
+    el.hidden = false;
+    return;
+  }
   if (view === 'mip' && texture) {
     title.textContent = 'mip level chosen';
     el.append(title);
