@@ -117,7 +117,13 @@ test('a share link carries technique, parameters, time and the edited code', asy
   await b.goto(`${url.split('#')[0]}#src=AAAAbroken`);
   await waitForLab(b);
   await expect(b.locator('#warnings')).toContainText('damaged');
+  await expect(b.locator('#warnings')).toContainText('Showing the shipped shaders.');
   await expectRendered(b);
+  // the same damaged link in a browser with its own edit: the message says that edit runs
+  await b.evaluate(() => window.lab?.edit('techniques/triplanar.glsl', `${window.lab?.source() ?? ''}\n// my edit`));
+  await b.reload();
+  await waitForLab(b);
+  await expect(b.locator('#warnings')).toContainText("Showing this browser's own edits (techniques/triplanar.glsl)");
   await broken.close();
   expect(consoleErrors).toEqual([]);
 });

@@ -68,7 +68,7 @@ export function decodeShare(hash: string): Decoded {
   if (!h.startsWith(`${SHARE_KEY}=`)) return { ok: 'none' };
   const data = h.slice(SHARE_KEY.length + 1);
   if (data.length > MAX_SHARE_CHARS * 2) return { ok: false, message: 'The shared code in this link is too large to open.' };
-  const damaged = (why: string): Decoded => ({ ok: false, message: `The shared code in this link is damaged or incomplete (${why}); showing the shipped shaders instead.` });
+  const damaged = (why: string): Decoded => ({ ok: false, message: `The shared code in this link is damaged or incomplete (${why}); its code is not applied.` });
   if (!/^[A-Za-z0-9_-]+$/.test(data)) return damaged('it is not base64url text');
   let raw: Uint8Array | undefined;
   try {

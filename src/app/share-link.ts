@@ -33,7 +33,9 @@ export function applySharedFragment(app: App, hash: string): void {
   const d = decodeShare(hash);
   if (d.ok === 'none') return;
   if (d.ok === false) {
-    app.warn(d.message);
+    // what runs instead: this browser's own edits where it has some, else the shipped shaders
+    const own = app.workspace.edits.paths().filter((p) => !p.startsWith('user/'));
+    app.warn(`${d.message} ${own.length > 0 ? `Showing this browser's own edits (${own.join(', ')}) over the shipped shaders.` : 'Showing the shipped shaders.'}`);
     return;
   }
   const ws = app.workspace;
