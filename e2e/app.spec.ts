@@ -22,6 +22,8 @@ test('moving a slider changes the pixels', async ({ page, consoleErrors }) => {
   // the panel's technique picker moves the address bar too: a reload or a shared link keeps it
   await page.locator('.lil-gui .lil-controller', { hasText: 'technique' }).first().locator('select').selectOption({ label: 'Biplanar mapping' });
   await expect(page).toHaveURL(/technique=biplanar(&|$)/);
+  // the panel keeps its order: the technique's folders rebuilt, "Save PNG & record" still last
+  expect((await page.locator('#panel .lil-title').allTextContents()).at(-1)).toBe('Save PNG & record');
   await page.reload();
   await page.evaluate(() => window.lab?.ready);
   expect(await page.evaluate(() => window.lab?.state().technique)).toBe('biplanar');

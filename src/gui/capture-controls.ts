@@ -37,6 +37,7 @@ const stamp = (app: App): string => `${app.tech.slug}-t${app.clock.time.toFixed(
 
 export function addCaptureControls(panel: Panel, app: App, progressEl: HTMLElement, openPng: () => void): void {
   const f = panel.gui.addFolder('Save PNG & record');
+  panel.keepLast(f); // after the technique's folders, also once a technique switch has rebuilt them
   const s = { size: 'canvas', width: 1920, height: 1080, fps: 30, seconds: 2, format: 'WebM video' };
   const FORMATS: Record<string, RecordFormat> = { 'WebM video': 'webm', 'PNG sequence (zip)': 'png-zip' };
   let running: AbortController | undefined;

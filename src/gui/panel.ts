@@ -18,6 +18,8 @@ const FOLDERS: readonly [ParamGroup | undefined, string][] = [
 export interface Panel {
   gui: GUI;
   rebuild(): void;
+  /** Keep a folder added by someone else (capture) after the technique's folders, which rebuild() adds anew. */
+  keepLast(folder: GUI): void;
 }
 
 /** What the page does for the panel's buttons. */
@@ -128,8 +130,10 @@ export function createPanel(app: App, actions: PanelActions, container: HTMLElem
       }
       folders.push(f);
     }
+    for (const f of last) f.domElement.parentElement?.append(f.domElement);
   };
+  const last: GUI[] = [];
   rebuild();
   if (!app.gui) gui.hide();
-  return { gui, rebuild };
+  return { gui, rebuild, keepLast: (f) => void last.push(f) };
 }
