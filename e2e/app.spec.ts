@@ -116,12 +116,31 @@ test('a broken image file gets a clear message and the channel keeps working', a
   expect(consoleErrors).toEqual([]);
 });
 
-test('a user image loads into a channel', async ({ page, consoleErrors }) => {
-  await openLab(page, `technique=triplanar&t=1&${SMALL}`);
+test('a user image loads into a channel; the panel names it and leads back; links and exports say they cannot carry it', async ({ page, consoleErrors }) => {
+  await openLab(page, 'technique=triplanar&t=1&size=480x270');
   const before = await captureCanvas(page);
   const fs = await import('node:fs');
-  await page.locator('input[type=file]').setInputFiles({ name: 'checker.png', mimeType: 'image/png', buffer: fs.readFileSync('public/textures/uv-checker.png') });
+  const checker = { name: 'checker.png', mimeType: 'image/png', buffer: fs.readFileSync('public/textures/uv-checker.png') };
+  await page.locator('input[type=file]').setInputFiles(checker);
   await expect.poll(async () => meanAbsDiff(before, await captureCanvas(page))).toBeGreaterThan(2);
+  const panel = page.locator('#panel');
+  await expect(panel).toContainText('iChannel0: checker.png (load another…)');
+  // a share link names the channel's texture: it says so
+  await panel.getByText('copy share link').click();
+  await expect(page.locator('#warnings')).toContainText('A share link cannot carry your image checker.png on iChannel0: it names stones there');
+  await page.keyboard.press('Escape'); // the link's dialog, where the clipboard is refused
+  // the way back to the channel's texture
+  await panel.getByText('iChannel0: back to stones').click();
+  await page.evaluate(() => window.lab?.set({}));
+  expect(meanAbsDiff(before, await captureCanvas(page))).toBe(0);
+  await expect(panel).toContainText('iChannel0: load image…');
+  // picking another texture replaces a loaded image as well
+  await page.locator('input[type=file]').setInputFiles(checker);
+  await expect(panel).toContainText('iChannel0: checker.png');
+  await page.evaluate(() => window.lab?.set({ params: { ch0: 'bricks' } }));
+  await expect(panel).toContainText('iChannel0: load image…');
+  await page.evaluate(() => window.lab?.set({ params: { ch0: 'stones' } }));
+  expect(meanAbsDiff(before, await captureCanvas(page))).toBe(0);
   await expectRendered(page);
   expect(consoleErrors).toEqual([]);
 });

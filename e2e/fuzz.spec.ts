@@ -144,7 +144,8 @@ test('fuzzed share links: a damaged one says so and leaves the view as it was; n
     const warnings = await page.evaluate(() => window.lab?.warnings() ?? []);
     if (d.ok === false) {
       stats.refused++;
-      expect(warnings.map(sameWords), where).toContain(sameWords(d.message));
+      // the decoder's message, then what runs instead (the page adds it)
+      expect(warnings.map(sameWords).find((w) => w.startsWith(sameWords(d.message))), `${where}: ${warnings.join(' | ')}`).toBeDefined();
     }
     const touches = d.ok === true && Object.keys(d.payload.files).some((f) => used.has(f));
     if (!touches) {

@@ -1,5 +1,6 @@
 // Wiring only: URL -> app state, app -> GUI, editor, overlays, URL, window.lab.
 import { App } from './app/app';
+import { CHANNELS } from './app/channels';
 import { type Lab, createLab } from './app/lab-api';
 import { applySharedFragment, shareLink } from './app/share-link';
 import { exportCurrent, importInto } from './app/shadertoy-io';
@@ -65,8 +66,18 @@ function main(): void {
   const loadFile = (channel: number, file: File): void => {
     app.channels
       .loadFile(channel, file, file.name)
-      .then(() => app.changed())
+      .then(() => {
+        app.changed();
+        panel.rebuild(); // the channel's row names the loaded image and offers the way back
+      })
       .catch((e: Error) => app.warn(e.message));
+  };
+  /** A loaded image cannot travel with a link or an export: say which texture they name instead. */
+  const warnUserImages = (what: string): void => {
+    for (let i = 0; i < CHANNELS; i++) {
+      const name = app.channels.userImage(i);
+      if (name !== undefined) app.warn(`${what} cannot carry your image ${name} on iChannel${i}: it names ${String(app.params[`ch${i}`])} there`);
+    }
   };
   const importText = (text: string): Promise<string> =>
     importInto(app, text).catch((e: Error) => {
@@ -92,12 +103,19 @@ function main(): void {
     toggleEditor: () => setEditorOpen(editorEl.hidden),
     copyShareLink: () => {
       const r = shareLink(app);
+      warnUserImages('A share link');
       if (r.ok) void copyText('Share link', r.url);
       else app.warn(r.message);
     },
     shadertoySampler: () => app.setParams({ ...SHADERTOY_SAMPLER }),
-    copyShadertoyCode: () => void copyText('Shadertoy code', exportCurrent(app).code, 'paste it into a new shader’s Image tab'),
-    downloadShadertoyJson: () => download(`${app.tech.slug}.shadertoy.json`, exportCurrent(app).json),
+    copyShadertoyCode: () => {
+      warnUserImages('The Shadertoy export');
+      void copyText('Shadertoy code', exportCurrent(app).code, 'paste it into a new shader’s Image tab');
+    },
+    downloadShadertoyJson: () => {
+      warnUserImages('The Shadertoy export');
+      download(`${app.tech.slug}.shadertoy.json`, exportCurrent(app).json);
+    },
     openImport: () => openImportDialog(importText),
     measure: () => {
       const el = byId('measure');
@@ -142,6 +160,7 @@ function main(): void {
     urlChanged(); // the panel's technique picker and an import change the technique without a state event
   };
   app.events.sources = () => editor?.refresh();
+  app.events.userImages = () => panel.rebuild();
   app.events.messages = refreshMessages;
   app.events.state = () => {
     urlChanged();

@@ -37,6 +37,8 @@ export interface AppEvents {
   sources?: () => void;
   /** Any state a URL carries changed. */
   state?: () => void;
+  /** An image the user loaded into a channel was replaced by the channel's texture. */
+  userImages?: () => void;
 }
 
 export type { ProgramRun } from './program-run';
@@ -390,7 +392,16 @@ export class App {
   /** Validated parameter update from any source (URL, GUI, console, orbit); unknown names and bad values warn. */
   setParams(values: Record<string, unknown>): void {
     const instrumented = viewNeedsInstrument(this._params.view);
+    const before = { ...this._params };
     applyValues(this._params, values, { params: this.tech.params, owner: this.tech.slug }, { kind: 'warn', warn: (m) => this.warn(m) });
+    // picking another texture for a channel replaces an image the user loaded there
+    let cleared = false;
+    for (let i = 0; i < CHANNELS; i++) {
+      if (this._params[`ch${i}`] === before[`ch${i}`] || this.channels.userImage(i) === undefined) continue;
+      this.channels.clearFile(i);
+      cleared = true;
+    }
+    if (cleared) this.events.userImages?.();
     // a view that reads the debug read-outs runs the instrumented variant of the program (cached)
     if (viewNeedsInstrument(this._params.view) !== instrumented) this.rebuild();
     this.changed();

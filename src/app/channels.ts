@@ -90,6 +90,11 @@ export class Channels {
     return tex;
   }
 
+  /** The name of the image the user loaded into a channel (undefined: the named texture is bound). */
+  userImage(channel: number): string | undefined {
+    return this.userBlobs[channel]?.name;
+  }
+
   clearFile(channel: number): void {
     const old = this.userFiles[channel];
     if (old) deleteTexture(this.gl, old);

@@ -125,7 +125,17 @@ export function createPanel(app: App, actions: PanelActions, container: HTMLElem
       if (group === 'texture') {
         for (let i = 0; i < CHANNELS; i++) {
           if (!ps.some((p) => p.name === `ch${i}`)) continue;
-          f.add({ load: () => actions.pickFile(i) }, 'load').name(`iChannel${i}: load image…`);
+          const mine = app.channels.userImage(i);
+          f.add({ load: () => actions.pickFile(i) }, 'load').name(mine === undefined ? `iChannel${i}: load image…` : `iChannel${i}: ${mine} (load another…)`);
+          if (mine !== undefined) {
+            // the loaded image overrides the channel's texture: the way back to it
+            const back = (): void => {
+              app.channels.clearFile(i);
+              app.changed();
+              rebuild();
+            };
+            f.add({ back }, 'back').name(`iChannel${i}: back to ${String(app.params[`ch${i}`])}`);
+          }
         }
       }
       folders.push(f);
