@@ -86,6 +86,19 @@ test('a library file opens in its own tab and its edits apply', async ({ page, c
   await page.evaluate(() => window.lab?.set({}));
   expect(meanAbsDiff(before, await captureCanvas(page))).toBeGreaterThan(1);
   await expect(page.locator('#editor .tab', { hasText: 'sample/triplanar.glsl' })).toContainText('●');
+  // an error in the library file: its tab is marked, and the error's file:line in the list opens it there
+  await typeAtEndOfLine(page, line, ' oops;');
+  await expect(page.locator('#errors')).toContainText(`lib/sample/triplanar.glsl:${line}`);
+  await expect(page.locator('#editor .tab.broken')).toHaveCount(1);
+  await expect(page.locator('#editor .tab.broken')).toContainText('sample/triplanar.glsl');
+  await page.locator('#editor .tab', { hasText: 'techniques/triplanar.glsl' }).click();
+  await expect(page.locator('#editor .bar .path')).toHaveText('techniques/triplanar.glsl');
+  await page.locator('#errors button.where').first().click();
+  await expect(page.locator('#editor .bar .path')).toHaveText('lib/sample/triplanar.glsl');
+  await expect(page.locator('#editor .cm-activeLine')).toContainText('oops');
+  await page.keyboard.press('Control+z'); // the cursor is in the editor: undo the error
+  await expect(page.locator('#errors')).toBeHidden();
+  await expect(page.locator('#editor .tab.broken')).toHaveCount(0);
   expect(consoleErrors).toEqual([]);
 });
 

@@ -149,7 +149,11 @@ function main(): void {
       measureEl.hidden = true;
       delete measureEl.dataset.untilCompiled;
     }
-    showErrors(byId('errors'), app.errors());
+    // an error's file:line opens that line in the code editor (opened if it was hidden)
+    showErrors(byId('errors'), app.errors(), editorModule ? (e) => {
+      setEditorOpen(true);
+      editor?.reveal(e.file, e.line);
+    } : undefined);
     showWarnings(byId('warnings'), app.warnings, () => app.clearWarnings());
     editor?.mark();
   };

@@ -22,6 +22,8 @@ export interface Editor {
   /** Errors changed: re-mark them. */
   mark(): void;
   show(path: string): void;
+  /** Show a file at a line, the cursor there and the editor focused (an error clicked in the list). */
+  reveal(path: string, line: number): void;
   /** Re-render the notices (stale files, safe mode). */
   notice(): void;
 }
@@ -108,7 +110,9 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     tabs.replaceChildren(
       ...listed.map(({ path: f, deep }) => {
         const b = button(`${label(f, all)}${app.workspace.modified(f) ? ' ●' : ''}`, deep ? `${f} (included by another library file)` : f, () => show(f));
-        b.className = `tab${f === path ? ' active' : ''}${deep ? ' deep' : ''}`;
+        const broken = app.errors().some((e) => e.file === f);
+        b.className = `tab${f === path ? ' active' : ''}${deep ? ' deep' : ''}${broken ? ' broken' : ''}`;
+        if (broken) b.title = `${b.title} — has a compile error`;
         b.dataset.path = f;
         return b;
       }),
@@ -186,6 +190,15 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
         return { from: line.from, to: line.to, severity: 'error', message: e.message };
       });
     view.dispatch(setDiagnostics(view.state, diags));
+    renderTabs(false); // a tab whose file has an error says so
+  };
+
+  const reveal = (p: string, lineNo: number): void => {
+    if (p !== path) show(p);
+    const doc = view.state.doc;
+    const line = doc.line(Math.min(Math.max(lineNo, 1), doc.lines));
+    view.dispatch({ selection: { anchor: line.from }, effects: EditorView.scrollIntoView(line.from, { y: 'center' }) });
+    view.focus();
   };
 
   const refresh = (): void => {
@@ -196,5 +209,5 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   };
 
   refresh();
-  return { refresh, mark, show, notice: renderNotice };
+  return { refresh, mark, show, reveal, notice: renderNotice };
 }

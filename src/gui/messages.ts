@@ -2,7 +2,8 @@
 // Everything is set as text, never as HTML: messages may quote user input.
 import type { SourceError } from '../shaders/includes';
 
-export function showErrors(el: HTMLElement, errors: readonly SourceError[]): void {
+/** The error list over the canvas; with `open`, each error's file:line opens that line in the editor. */
+export function showErrors(el: HTMLElement, errors: readonly SourceError[], open?: (e: SourceError) => void): void {
   el.replaceChildren();
   el.hidden = errors.length === 0;
   if (errors.length === 0) return;
@@ -13,9 +14,13 @@ export function showErrors(el: HTMLElement, errors: readonly SourceError[]): voi
   for (const e of errors.slice(0, 12)) {
     const row = document.createElement('div');
     row.className = 'error';
-    const where = document.createElement('span');
+    const where = document.createElement(open ? 'button' : 'span');
     where.className = 'where';
     where.textContent = `${e.file}:${e.line}`;
+    if (open) {
+      where.title = 'show this line in the code editor';
+      where.addEventListener('click', () => open(e));
+    }
     row.append(where, document.createTextNode(` ${e.message}`));
     el.append(row);
   }
