@@ -32,6 +32,15 @@ test('typing compiles (debounced), marks errors at their line, and Ctrl+Enter co
   for (let i = 0; i < ' nope;'.length; i++) await page.keyboard.press('Backspace');
   await page.keyboard.press('Control+Enter');
   await expect(page.locator('#errors')).toBeHidden();
+
+  // completion speaks GLSL ES 3.00 (WebGL2's), not desktop GLSL 1.x
+  await page.keyboard.type(' textur');
+  const offered = page.locator('.cm-tooltip-autocomplete li');
+  await expect(offered.first()).toBeVisible();
+  const names = await offered.allTextContents();
+  for (const w of ['texture', 'textureGrad', 'textureLod']) expect(names, w).toContain(w);
+  for (const w of ['texture2D', 'texture2DLod', 'textureCube']) expect(names, w).not.toContain(w);
+  await page.keyboard.press('Escape');
   expect(consoleErrors).toEqual([]);
 });
 

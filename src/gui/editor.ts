@@ -2,7 +2,6 @@
 // includes as tabs; edits compile as you type (debounced) or on Ctrl/Cmd+Enter; compile errors are
 // marked at their line in the file they belong to; modified files are marked and revertible.
 import { StreamLanguage } from '@codemirror/language';
-import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { type Diagnostic, lintGutter, setDiagnostics } from '@codemirror/lint';
 import { EditorState, Prec } from '@codemirror/state';
 import { EditorView, keymap } from '@codemirror/view';
@@ -11,6 +10,7 @@ import { basicSetup } from 'codemirror';
 import type { App } from '../app/app';
 import { resolveIncludes } from '../shaders/includes';
 import { button } from './dom';
+import { glslEs3 } from './glsl-es3';
 
 const DEBOUNCE_MS = 350;
 /** A file's #include lines: what decides which files the technique's tabs list. */
@@ -56,7 +56,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
   const extensions = [
     basicSetup,
     oneDark,
-    StreamLanguage.define(shader),
+    StreamLanguage.define(glslEs3),
     lintGutter(),
     // highest precedence: basicSetup binds Mod-Enter to "insert blank line"
     Prec.highest(keymap.of([{ key: 'Mod-Enter', run: compileNow, preventDefault: true }])),
