@@ -51,6 +51,25 @@ test('A/B split: left of the divider is A alone, right is B alone; dragging reco
   expect(consoleErrors).toEqual([]);
 });
 
+test('ray-differentials at left=hardware labels its two halves; left=same, one image, no labels', async ({ page, consoleErrors }) => {
+  await openLab(page, 'technique=ray-differentials&t=2&size=480x270');
+  const labels = page.locator('#ab-labels');
+  await expect(labels).toBeVisible();
+  await expect(labels.locator('.ab-label.a')).toHaveText('left: hardware dFdx(pos)');
+  await expect(labels.locator('.ab-label.b')).toHaveText(/^right: derivatives = /);
+  await expect(page.locator('.ab-divider')).toBeHidden(); // the shader draws its own line: nothing to drag
+  // each label over its own half of the canvas
+  const [cv, a, b] = [await page.locator('#view').boundingBox(), await labels.locator('.ab-label.a').boundingBox(), await labels.locator('.ab-label.b').boundingBox()];
+  const mid = (cv?.x ?? 0) + (cv?.width ?? 0) / 2;
+  expect((a?.x ?? 0) + (a?.width ?? 0)).toBeLessThanOrEqual(mid + 1);
+  expect(b?.x ?? 0).toBeGreaterThanOrEqual(mid - 1);
+  await page.evaluate(() => window.lab?.set({ params: { left: 'same' } }));
+  await expect(labels).toBeHidden();
+  await page.evaluate(() => window.lab?.set({ technique: 'triplanar' }));
+  await expect(labels).toBeHidden();
+  expect(consoleErrors).toEqual([]);
+});
+
 test('view=diff shows |A − B| as a heatmap: dark where equal, bright where not', async ({ page, consoleErrors }) => {
   await openLab(page, `technique=tiling-repeat&compare=tiling-repeat&view=diff&t=2&${SMALL}`);
   const self = await page.evaluate(() => window.lab?.pixels());

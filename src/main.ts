@@ -162,6 +162,7 @@ function main(): void {
     editor?.refresh();
     refreshLegend();
     urlChanged(); // the panel's technique picker and an import change the technique without a state event
+    updateSplit(); // a technique may label halves of its own frame
   };
   app.events.sources = () => editor?.refresh();
   app.events.userImages = () => panel.rebuild();

@@ -21,8 +21,19 @@ export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElem
     const b = app.compositor.compare;
     const on = b !== undefined && app.params.quality !== 'reference' && app.params.quality !== 'brute';
     const diff = on && app.params.view === 'diff';
-    row.hidden = !on;
+    // a technique that splits its own frame (ray-differentials, left=hardware): its halves' labels, no divider to drag
+    const halves = on ? undefined : app.tech.halves?.(app.params);
+    row.hidden = !on && !halves;
     divider.hidden = !on || diff;
+    if (halves) {
+      const r = canvas.getBoundingClientRect();
+      const box = row.getBoundingClientRect();
+      const s = labelSpans({ rowLeft: box.left, rowWidth: box.width, canvasLeft: r.left, canvasWidth: r.width, split: 0.5 });
+      [labelA.textContent, labelB.textContent] = halves;
+      place(labelA, s.a);
+      place(labelB, s.b);
+      return;
+    }
     if (!on || !b) return;
     const r = canvas.getBoundingClientRect();
     const v = viewport.getBoundingClientRect();

@@ -39,6 +39,11 @@ export interface Technique {
   /** Views the e2e suite screenshots besides "shaded" (defaults to every view the technique has). */
   readonly baselineViews?: readonly ViewName[];
   readonly weightsLegend?: WeightsLegend;
+  /**
+   * A technique that draws two variants side by side in one frame (split at the middle): each
+   * half's label under these parameter values; undefined where the frame is one image.
+   */
+  readonly halves?: (params: Readonly<Record<string, unknown>>) => readonly [string, string] | undefined;
   /** Lookup-table reads per textured pixel (counted apart from `fetches`; checked by the e2e suite). */
   readonly tableFetches?: number;
   /**

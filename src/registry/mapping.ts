@@ -134,5 +134,6 @@ export const MAPPING: readonly Technique[] = [
     fetches: 2,
     fetchesMin: 1,
     params: withScene([left, mapping, k], VIEWS, [channelParam(0, 'stones')]),
+    halves: (p) => (p.left === 'hardware' ? ['left: hardware dFdx(pos)', `right: derivatives = ${String(p.derivatives)}`] : undefined),
   },
 ];
