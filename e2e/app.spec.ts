@@ -37,6 +37,9 @@ test('an invalid URL value shows a warning and renders the default', async ({ pa
   await expect(warnings).toBeVisible();
   await expect(warnings).toContainText('k: "banana" is not a number; using 8');
   await expect(warnings).toContainText('view: "sideways"');
+  // the address bar now says what runs: the refused values are gone from it
+  await expect(page).not.toHaveURL(/banana|sideways/);
+  await expect(page).toHaveURL(/technique=triplanar/);
   const state = await page.evaluate(() => window.lab?.state());
   expect(state?.params).toMatchObject({ k: 8, view: 'shaded' });
   // and it is the same image as the clean default URL

@@ -56,6 +56,7 @@ function main(): void {
   applySharedFragment(app, window.location.hash);
   const heldBack = app.safeMode.recover(); // code that hung the GPU last time does not run again
   applyUrl(app, window.location.search);
+  const urlRefused = app.warnings.length > 0;
   // asked before the program's first draw: a query waits for the GPU process, busy with that draw afterwards
   const renderer = rendererName(gl);
   // the editor (CodeMirror, half the app's code) comes in its own chunk, only with the GUI on, and
@@ -137,6 +138,8 @@ function main(): void {
   const layout = startLayout(app, byId('stage'), editorEl, byId('panel'), () => panel.gui.close());
   const updateSplit = createSplitOverlay(byId('viewport'), canvas, app);
   const urlChanged = syncUrl(app);
+  // the address bar says what runs, not the values that were refused (each named in a warning)
+  if (urlRefused) urlChanged();
   const legend = byId('legend');
   const refreshLegend = (): void =>
     showLegend(legend, String(app.params.view ?? 'shaded'), app.channels.resolve(0, app.params.ch0 as string | undefined), Number(app.params.gain ?? 8), app.tech.weightsLegend, {

@@ -5,6 +5,20 @@ import { TECHNIQUES } from '../src/techniques';
 const parse = (q: string) => parseUrl(q, TECHNIQUES, 'triplanar');
 
 describe('parseUrl', () => {
+  it('a key given twice: the last value, and a warning that says so; hex and other non-decimal numbers are refused', () => {
+    const twice = parse('?technique=triplanar&k=2&k=30&gui=0&gui=1');
+    expect(twice.state.params.k).toBe(30);
+    expect(twice.state.gui).toBe(true);
+    expect(twice.warnings).toEqual(['k: given 2 times; using the last, "30"', 'gui: given 2 times; using the last, "1"']);
+    const hex = parse('?technique=triplanar&t=0x10&k=0x10&split=0x1');
+    expect(hex.state.time).toBeUndefined();
+    expect(hex.state.params.k).toBe(8);
+    expect(hex.state.split).toBeUndefined();
+    expect(hex.warnings).toHaveLength(3);
+    expect(hex.warnings.join('\n')).toContain('k: "0x10" is not a number; using 8');
+    expect(parse('?technique=triplanar&t=1.5e1&k=1e1').state).toMatchObject({ time: 15, params: { k: 10 } });
+  });
+
   it('reads technique, time, params, gui and size', () => {
     const { state, warnings } = parse('?technique=triplanar&t=2.5&k=16&view=mip&gui=0&size=480x270');
     expect(warnings).toEqual([]);

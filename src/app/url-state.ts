@@ -39,10 +39,18 @@ export function parseSize(raw: string): Size | undefined {
   return { width, height };
 }
 
+/** A number as a person writes it in a URL: decimal, optionally with an exponent (not 0x10, not Infinity). */
+const DECIMAL = /^\s*[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?\s*$/i;
+
 export function parseUrl(search: string, registry: readonly Technique[], fallback: string): ParsedUrl {
   const warnings: string[] = [];
   const q = new URLSearchParams(search);
-  let slug = q.get('technique') ?? fallback;
+  // a key given twice: the last one counts, and the page says so
+  const counts = new Map<string, number>();
+  for (const [key] of q) counts.set(key, (counts.get(key) ?? 0) + 1);
+  for (const [key, n] of counts) if (n > 1) warnings.push(`${clip(key)}: given ${n} times; using the last, "${clip(q.getAll(key).at(-1) ?? '')}"`);
+  const get = (key: string): string | null => q.getAll(key).at(-1) ?? null;
+  let slug = get('technique') ?? fallback;
   let tech = registry.find((t) => t.slug === slug);
   if (!tech) {
     warnings.push(`technique: "${clip(slug)}" does not exist; showing "${fallback}"`);
@@ -52,38 +60,44 @@ export function parseUrl(search: string, registry: readonly Technique[], fallbac
   const params: ParamValues = tech ? defaults(tech.params) : {};
   const state: UrlState = { technique: slug, params, gui: true };
 
-  const t = q.get('t');
+  const t = get('t');
   if (t !== null) {
     const n = Number(t);
-    if (t.trim() !== '' && Number.isFinite(n) && n >= 0 && n < 1e7) state.time = n;
+    if (DECIMAL.test(t) && Number.isFinite(n) && n >= 0 && n < 1e7) state.time = n;
     else warnings.push(`t: "${clip(t)}" is not a time in seconds; time runs from 0`);
   }
-  const gui = q.get('gui');
+  const gui = get('gui');
   if (gui !== null) {
     if (gui === '0' || gui === '1') state.gui = gui === '1';
     else warnings.push(`gui: "${clip(gui)}" must be 0 or 1`);
   }
-  const size = q.get('size');
+  const size = get('size');
   if (size !== null) {
     const s = parseSize(size);
     if (s) state.size = s;
     else warnings.push(`size: "${clip(size)}" is not WxH (1..${MAX_SIZE}); the canvas fills the window`);
   }
 
-  const compare = q.get('compare');
+  const compare = get('compare');
   if (compare !== null && compare !== '' && compare !== 'none') {
     if (registry.some((t) => t.slug === compare)) state.compare = compare;
     else warnings.push(`compare: "${clip(compare)}" does not exist; showing ${slug} alone`);
   }
-  const split = q.get('split');
+  const split = get('split');
   if (split !== null) {
     const n = Number(split);
-    if (split.trim() !== '' && n >= 0 && n <= 1) state.split = n;
+    if (DECIMAL.test(split) && n >= 0 && n <= 1) state.split = n;
     else warnings.push(`split: "${clip(split)}" must be between 0 and 1; using 0.5`);
   }
 
-  for (const [key, value] of q) {
+  for (const key of counts.keys()) {
     if (RESERVED.has(key)) continue;
+    const value = q.getAll(key).at(-1) ?? '';
+    const p = tech?.params.find((x) => x.name === key);
+    if (p?.kind === 'float' && !DECIMAL.test(value)) {
+      warnings.push(`${key}: "${clip(value)}" is not a number; using ${p.default}`);
+      continue;
+    }
     warnings.push(...applyValues(params, { [key]: value }, { params: tech?.params ?? [], owner: slug }, { kind: 'collect' }));
   }
   return { state, warnings };

@@ -14,19 +14,24 @@ const clip = (s: string): string => (s.length > 40 ? s.slice(0, 40) : s);
 /** The keys parseUrl must refuse (one warning each), judged from the state it returned. */
 function refused(q: URLSearchParams, s: UrlState, tech: Technique): string[] {
   const out: string[] = [];
-  const technique = q.get('technique');
+  // a key given twice: one warning, and the last value counts
+  const keys = [...new Set([...q.keys()])];
+  for (const k of keys) if (q.getAll(k).length > 1) out.push(k);
+  const get = (k: string): string | null => q.getAll(k).at(-1) ?? null;
+  const technique = get('technique');
   if (technique !== null && technique !== s.technique) out.push('technique');
-  if (q.get('t') !== null && s.time === undefined) out.push('t');
-  const gui = q.get('gui');
+  if (get('t') !== null && s.time === undefined) out.push('t');
+  const gui = get('gui');
   if (gui !== null && gui !== '0' && gui !== '1') out.push('gui');
-  if (q.get('size') !== null && !s.size) out.push('size');
-  const compare = q.get('compare');
+  if (get('size') !== null && !s.size) out.push('size');
+  const compare = get('compare');
   if (compare !== null && compare !== '' && compare !== 'none' && s.compare === undefined) out.push('compare');
-  if (q.get('split') !== null && s.split === undefined) out.push('split');
-  for (const [k, v] of q) {
+  if (get('split') !== null && s.split === undefined) out.push('split');
+  for (const k of keys) {
     if (['technique', 't', 'gui', 'size', 'compare', 'split'].includes(k)) continue;
+    const v = get(k) ?? '';
     const p = tech.params.find((x) => x.name === k);
-    if (!p || coerce(p, v).warning !== undefined) out.push(k);
+    if (!p || coerce(p, v).warning !== undefined || (p.kind === 'float' && !/^\s*[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?\s*$/i.test(v))) out.push(k);
   }
   return out;
 }
