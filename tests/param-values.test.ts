@@ -59,7 +59,8 @@ describe('applyValues', () => {
 
   it('is what the URL path uses: the same messages from parseUrl, repeated keys included', () => {
     const { state, warnings } = parseUrl('?technique=triplanar&k=1e9&bogus=1&k=300', TECHNIQUES, 'triplanar');
-    expect(warnings).toEqual(['k: 1000000000 is outside 1..128; clamped to 128', '"bogus" is not a parameter of triplanar; ignored', 'k: 300 is outside 1..128; clamped to 128']);
+    // a repeated key: said once, and only its last value is applied (and checked)
+    expect(warnings).toEqual(['k: given 2 times; using the last, "300"', 'k: 300 is outside 1..128; clamped to 128', '"bogus" is not a parameter of triplanar; ignored']);
     expect(state.params.k).toBe(128);
   });
 });
