@@ -38,15 +38,18 @@ test('lab.measure over every technique on an unpaused page, after more than 16 p
   expect(compiledBefore).toBeGreaterThan(16);
 
   const t0 = await page.evaluate(() => window.lab?.state().time ?? 0);
-  const { m, during, paused } = await page.evaluate(async (techniques) => {
+  const { m, during, paused, after } = await page.evaluate(async (techniques) => {
     const start = window.programEvents?.length ?? 0;
     const m = await window.lab?.measure({ techniques, draws: 3 });
-    return { m, during: window.programEvents?.slice(start) ?? [], paused: window.lab?.state().paused };
+    return { m, during: window.programEvents?.slice(start) ?? [], paused: window.lab?.state().paused, after: window.lab?.state().time ?? 0 };
   }, slugs);
   if (!m) throw new Error('no measurement');
   // the page kept running through the measurement
   expect(paused).toBe(false);
-  expect(m.time).toBeGreaterThan(t0);
+  expect(after).toBeGreaterThan(t0);
+  // every image of it shows the instant it started at
+  expect(m.time).toBeGreaterThanOrEqual(t0);
+  expect(m.time).toBeLessThan(after);
   // the cache was under pressure during the run (something was evicted)...
   expect(during.filter((e) => e.kind === 'evict').length).toBeGreaterThan(0);
   // ...but no measured program once the measurement had it: an eviction of one is only allowed
