@@ -14,7 +14,7 @@ import type { Editor } from './gui/editor';
 import { startHud } from './gui/hud';
 import { watchInteraction } from './app/interaction';
 import { startReferenceProgress } from './gui/reference-progress';
-import { referenceProgress } from './app/reference';
+import { referenceMode, referenceProgress } from './app/reference';
 import { showLegend } from './gui/legend';
 import { showErrors, showFatal, showWarnings } from './gui/messages';
 import { createPanel } from './gui/panel';
@@ -144,7 +144,7 @@ function main(): void {
   const refreshLegend = (): void =>
     showLegend(legend, String(app.params.view ?? 'shaded'), app.channels.resolve(0, app.params.ch0 as string | undefined), Number(app.params.gain ?? 8), app.tech.weightsLegend, {
       compare: app.compositor.compare !== undefined,
-      reference: app.params.quality === 'reference' || app.params.quality === 'brute',
+      reference: referenceMode(app.params) !== undefined,
     });
   const refreshMessages = (): void => {
     const measureEl = byId('measure');

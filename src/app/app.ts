@@ -392,18 +392,22 @@ export class App {
   /** Validated parameter update from any source (URL, GUI, console, orbit); unknown names and bad values warn. */
   setParams(values: Record<string, unknown>): void {
     const instrumented = viewNeedsInstrument(this._params.view);
-    const before = { ...this._params };
+    const textures = Array.from({ length: CHANNELS }, (_, i) => this._params[`ch${i}`]);
     applyValues(this._params, values, { params: this.tech.params, owner: this.tech.slug }, { kind: 'warn', warn: (m) => this.warn(m) });
     // picking another texture for a channel replaces an image the user loaded there
-    let cleared = false;
-    for (let i = 0; i < CHANNELS; i++) {
-      if (this._params[`ch${i}`] === before[`ch${i}`] || this.channels.userImage(i) === undefined) continue;
-      this.channels.clearFile(i);
-      cleared = true;
-    }
-    if (cleared) this.events.userImages?.();
+    textures.forEach((t, i) => {
+      if (this._params[`ch${i}`] !== t) this.clearUserImage(i);
+    });
     // a view that reads the debug read-outs runs the instrumented variant of the program (cached)
     if (viewNeedsInstrument(this._params.view) !== instrumented) this.rebuild();
+    this.changed();
+  }
+
+  /** Back to the channel's named texture where the user had loaded an image (nothing otherwise). */
+  clearUserImage(channel: number): void {
+    if (this.channels.userImage(channel) === undefined) return;
+    this.channels.clearFile(channel);
+    this.events.userImages?.();
     this.changed();
   }
 

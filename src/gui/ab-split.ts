@@ -3,6 +3,7 @@
 // column (#ab-labels), so they take their turn with the status line, warnings and tables instead of
 // covering them; inside that row each label sits on its side of the divider.
 import type { App } from '../app/app';
+import { referenceMode } from '../app/reference';
 import { labelSpans } from './ab-label-spans';
 
 export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElement, app: App): () => void {
@@ -19,31 +20,23 @@ export function createSplitOverlay(viewport: HTMLElement, canvas: HTMLCanvasElem
 
   const update = (): void => {
     const b = app.compositor.compare;
-    const on = b !== undefined && app.params.quality !== 'reference' && app.params.quality !== 'brute';
+    const on = b !== undefined && referenceMode(app.params) === undefined;
     const diff = on && app.params.view === 'diff';
     // a technique that splits its own frame (ray-differentials, left=hardware): its halves' labels, no divider to drag
     const halves = on ? undefined : app.tech.halves?.(app.params);
     row.hidden = !on && !halves;
     divider.hidden = !on || diff;
-    if (halves) {
-      const r = canvas.getBoundingClientRect();
-      const box = row.getBoundingClientRect();
-      const s = labelSpans({ rowLeft: box.left, rowWidth: box.width, canvasLeft: r.left, canvasWidth: r.width, split: 0.5 });
-      [labelA.textContent, labelB.textContent] = halves;
-      place(labelA, s.a);
-      place(labelB, s.b);
-      return;
-    }
-    if (!on || !b) return;
+    const texts = halves ?? (on && b ? [diff ? `|A − B| × ${String(app.params.gain)}   A: ${app.tech.title}   B: ${b.title}` : `A: ${app.tech.title}`, `B: ${b.title}`] : undefined);
+    if (!texts) return;
     const r = canvas.getBoundingClientRect();
-    const v = viewport.getBoundingClientRect();
-    const x = r.left - v.left + app.compositor.split * r.width;
-    labelA.textContent = diff ? `|A − B| × ${String(app.params.gain)}   A: ${app.tech.title}   B: ${b.title}` : `A: ${app.tech.title}`;
-    labelB.textContent = `B: ${b.title}`;
+    [labelA.textContent, labelB.textContent] = texts;
     const box = row.getBoundingClientRect();
-    const s = labelSpans({ rowLeft: box.left, rowWidth: box.width, canvasLeft: r.left, canvasWidth: r.width, split: diff ? 1 : app.compositor.split });
+    const s = labelSpans({ rowLeft: box.left, rowWidth: box.width, canvasLeft: r.left, canvasWidth: r.width, split: halves ? 0.5 : diff ? 1 : app.compositor.split });
     place(labelA, s.a);
     place(labelB, diff ? undefined : s.b);
+    if (halves) return;
+    const v = viewport.getBoundingClientRect();
+    const x = r.left - v.left + app.compositor.split * r.width;
     divider.style.left = `${x - 3}px`;
     divider.style.top = `${r.top - v.top}px`;
     divider.style.height = `${r.height}px`;

@@ -176,8 +176,7 @@ export function createEditor(root: HTMLElement, app: App, saveToDisk: ((path: st
     path = p;
     title.textContent = p;
     view.setState(stateFor(p));
-    renderTabs(false);
-    mark();
+    mark(); // also redraws the tabs
   };
 
   const mark = (): void => {

@@ -128,13 +128,8 @@ export function createPanel(app: App, actions: PanelActions, container: HTMLElem
           const mine = app.channels.userImage(i);
           f.add({ load: () => actions.pickFile(i) }, 'load').name(mine === undefined ? `iChannel${i}: load image…` : `iChannel${i}: ${mine} (load another…)`);
           if (mine !== undefined) {
-            // the loaded image overrides the channel's texture: the way back to it
-            const back = (): void => {
-              app.channels.clearFile(i);
-              app.changed();
-              rebuild();
-            };
-            f.add({ back }, 'back').name(`iChannel${i}: back to ${String(app.params[`ch${i}`])}`);
+            // the loaded image overrides the channel's texture: the way back to it (its event rebuilds the panel)
+            f.add({ back: () => app.clearUserImage(i) }, 'back').name(`iChannel${i}: back to ${String(app.params[`ch${i}`])}`);
           }
         }
       }
