@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 // @ts-expect-error: plain ES module of the GPU report script, no type declarations
-import { bandwidthSummary, bytesPerFetch, cardPeaks, levelFit, renderBandwidth } from '../scripts/gpu/bandwidth-section.mjs';
+import { bandwidthSummary, bytesPerFetch, cardPeaks, instrumented, levelFit, renderBandwidth } from '../scripts/gpu/bandwidth-section.mjs';
 
 const INFO = [
   'host: Linux 6.18 x86_64',
@@ -100,5 +100,29 @@ describe('bandwidth summary and claim 3 under memory pressure', () => {
     expect(c.limited).toBe(false);
     expect(b.claim3.verdict).toMatch(/^never memory-limited/);
     expect(renderBandwidth(b).join('\n')).toContain('+100%* · +2%');
+  });
+  it('says why memory never limits where the card streams far below its datasheet bandwidth', () => {
+    // the stream calibration: 1920x1080x8 texels x 4 B in 4 ms = 16.6 GB/s, 0.5% of 3350 GB/s
+    const slow = [calib[0], { ...calib[1], ms: [4, 4] }];
+    const b = bandwidthSummary([[head, ...slow, ...at(2, 5, { triplanar: [4, 4, 4.1, 4.2], biplanar: [3.5, 3.5, 3.6, 3.6] }, F)]], INFO);
+    expect(b.claim3.verdict).toMatch(/^never memory-limited: .*streams at most 17 GB\/s .*0% of its 3350 GB\/s/);
+    // at the fixture's 16.6 TB/s it would be no explanation, and none is given
+    expect(bandwidthSummary([[head, ...calib, ...at(2, 5, { triplanar: [4, 4, 4.1, 4.2], biplanar: [3.5, 3.5, 3.6, 3.6] }, F)]], INFO).claim3.verdict).not.toMatch(/streams/);
+  });
+  it('leaves fetch rates unknown where the sweep had no instrumented program (fetches -1)', () => {
+    const b = bandwidthSummary([[head, ...calib, ...at(2, 5, { triplanar: [4, 4, 4.1, 4.2], biplanar: [3.5, 3.5, 3.6, 3.6] }, { triplanar: -1, biplanar: -1 })]], INFO);
+    const tri = b.sweeps[0].rows.find((r: { technique: string }) => r.technique === 'triplanar');
+    expect(tri.fetches).toBeNaN();
+    expect(tri.v['big-mip'].fetchesPerS).toBeNaN();
+    expect(tri.v['big-mip'].memoryCost).toBeCloseTo(0.025, 6); // the timing still counts
+    expect(renderBandwidth(b).join('\n')).toContain('| triplanar | 2 | 5.0 | — M |');
+  });
+});
+
+describe('the instrumented program of the sweep', () => {
+  it('puts the define right after #version and changes nothing else', () => {
+    const src = '#version 300 es\nprecision highp float;\n#ifdef LAB_INSTRUMENT\nx\n#endif\n';
+    expect(instrumented(src, '#define LAB_INSTRUMENT 1')).toBe('#version 300 es\n#define LAB_INSTRUMENT 1\nprecision highp float;\n#ifdef LAB_INSTRUMENT\nx\n#endif\n');
+    expect(() => instrumented('void main() {}', '#define X 1')).toThrow(/#version/);
   });
 });

@@ -69,6 +69,15 @@ describe('attempts at a GPU machine', () => {
     expect(renderAttempts(tries, { chromium: true, bandwidth: true }).join('\n')).not.toContain('not run');
     expect(renderAttempts([], { chromium: false, bandwidth: false })).toEqual([]);
   });
+  it('with a run on record lists the runs, counts the refusals and names only what did not run', () => {
+    const ok = [...tries, '2026-12-21 18:40:18 session 13 try 1: ran on an NVIDIA H100 80GB HBM3, wall 61 s'];
+    const md = renderAttempts(ok, { chromium: false, bandwidth: true }).join('\n');
+    expect(md).toContain('the other 2 tries were refused');
+    expect(md).toContain('- 2026-12-21 18:40:18 session 13 try 1: ran on an NVIDIA H100 80GB HBM3');
+    expect(md).not.toContain('No device machine could be started');
+    expect(md).toContain('Prepared but **not run**: the headless-Chromium attempt.');
+    expect(md).not.toContain('blocked');
+  });
   it('appears in the section only when there were tries', () => {
     const s = gpuSummary([[head(8, 8), row('untextured', [1])]]);
     expect(renderGpuSection(s)).not.toContain('Attempts at a GPU machine');

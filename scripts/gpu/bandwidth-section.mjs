@@ -68,6 +68,18 @@ export function bytesPerFetch(variant, level) {
   return Math.min(32, 4 * 4 ** level);
 }
 
+/**
+ * The page's program with its debug read-outs compiled in (`define`: the app's INSTRUMENT_DEFINE),
+ * for the sweep's u_probe fetch count: the define right after `#version`, before any `#ifdef` of it.
+ */
+export function instrumented(source, define) {
+  if (!/^#version[^\n]*\n/.test(source)) throw new Error('instrumented: the source does not start with #version');
+  return source.replace(/^#version[^\n]*\n/, (v) => `${v}${define}\n`);
+}
+
+/** A fetch count read back by bandwidth.c: negative where the sweep had no instrumented program. */
+const count = (x) => (Number.isFinite(x) && x >= 0 ? x : NaN);
+
 /** runs: one array of parsed JSON lines per bw-*.jsonl (header first); info: gpu-info.txt. */
 export function bandwidthSummary(runs, info = '') {
   const peaks = cardPeaks(info);
@@ -92,15 +104,16 @@ export function bandwidthSummary(runs, info = '') {
       for (const s of scales) {
         const at = (v) => mine.find((p) => p.scale === s && p.variant === v);
         const c = at('cached');
-        const row = { technique: t, scale: s, level: a === null ? NaN : a + Math.log2(s), lodMean: c?.lodMean, fetches: c?.fetches ?? NaN, textured: c?.textured ?? NaN, untexturedMs: base[s] ?? NaN, v: {} };
+        const row = { technique: t, scale: s, level: a === null ? NaN : a + Math.log2(s), lodMean: c?.lodMean, fetches: count(c?.fetches), textured: count(c?.textured), untexturedMs: base[s] ?? NaN, v: {} };
         for (const v of VARIANTS) {
           const p = at(v);
           if (!p) continue;
           const ms = median(p.ms);
-          const bytes = p.fetches * bytesPerFetch(v, row.level);
+          const fetches = count(p.fetches);
+          const bytes = fetches * bytesPerFetch(v, row.level);
           // against the cached texture sampled the same way (with mips / base level only)
           const ref = v === 'big-nomip' ? at('cached-nomip') : v === 'big-mip' ? c : undefined;
-          row.v[v] = { ms, fetchesPerS: p.fetches / (ms / 1e3), bytes, bytesPerS: bytes / (ms / 1e3), memoryCost: ref ? ms / median(ref.ms) - 1 : NaN };
+          row.v[v] = { ms, fetchesPerS: fetches / (ms / 1e3), bytes, bytesPerS: bytes / (ms / 1e3), memoryCost: ref ? ms / median(ref.ms) - 1 : NaN };
         }
         // with mips, the cached 512² texture is magnified below this level: bilinear only, a lighter
         // filter than the big texture's trilinear, so the memory cost there is not memory alone
@@ -111,7 +124,7 @@ export function bandwidthSummary(runs, info = '') {
     sweeps.push({ width: head.width, height: head.height, texSize: head.texSize, levels: head.levels, texBytes: head.texBytes, smallSize: head.smallSize, calib, scales, rows });
   }
   sweeps.sort((x, y) => x.width * x.texSize - y.width * y.texSize);
-  return { peaks, sweeps, claim3: claim3UnderPressure(sweeps) };
+  return { peaks, sweeps, claim3: claim3UnderPressure(sweeps, peaks) };
 }
 
 const pct = (x) => (Number.isFinite(x) ? `${x >= 0 ? '+' : ''}${(x * 100).toFixed(0)}%` : '—');
@@ -120,7 +133,7 @@ const pct = (x) => (Number.isFinite(x) ? `${x >= 0 ? '+' : ''}${(x * 100).toFixe
  * Claim 3 where the texture really comes from memory: every (sweep, scale, variant) at which
  * triplanar's draw costs at least MEMORY_LIMITED more with the big texture than with the cached one.
  */
-export function claim3UnderPressure(sweeps) {
+export function claim3UnderPressure(sweeps, peaks = {}) {
   const cases = [];
   for (const sw of sweeps) {
     for (const s of sw.scales) {
@@ -148,6 +161,11 @@ export function claim3UnderPressure(sweeps) {
   if (cases.length === 0) verdict = 'not measured: no sweep with both triplanar and biplanar';
   else if (limited.length === 0) {
     verdict = `never memory-limited: the big texture costs triplanar at most ${pct(worst?.memoryCost)} over the cached one (${worst?.sweep}, scale ${worst?.scale}, ${worst?.variant}); the claim's condition does not arise with these textures`;
+    // why not, where the sweep's own calibration shows it: a draw cannot stream near the card's peak
+    const stream = Math.max(...sweeps.map((sw) => sw.calib?.stream?.bytesPerS ?? NaN).filter(Number.isFinite));
+    if (Number.isFinite(stream) && Number.isFinite(peaks.memGBs) && stream / 1e9 < 0.25 * peaks.memGBs) {
+      verdict += `: a draw on this card streams at most ${(stream / 1e9).toFixed(0)} GB/s (texelFetch calibration, ${((100 * stream) / 1e9 / peaks.memGBs).toFixed(0)}% of its ${peaks.memGBs} GB/s), so its fragment work is limited elsewhere long before memory`;
+    }
   } else {
     const faster = limited.every((c) => c.d < -SAME);
     const slower = limited.every((c) => c.d > SAME);
@@ -180,7 +198,7 @@ export function renderBandwidth(b) {
     out.push(
       `#### ${sw.width}×${sw.height}, ${sw.texSize}² texture (${f(sw.texBytes / 2 ** 20, 0)} MiB with mips, ${sw.levels} levels)`,
       '',
-      `Calibration in the same run: 16 fetches per pixel from a 64² texture: **${f(cal['peak-fetch']?.fetchesPerS / 1e9, 0)} G fetches/s** (${pct(cal['peak-fetch']?.fetchesPerS / 1e9 / p.texelGTs - 1)} against the peak texel rate); texelFetch streaming the base level once per draw: **${f(cal.stream?.bytesPerS / 1e9, 0)} GB/s** (${f((100 * cal.stream?.bytesPerS) / 1e9 / p.memGBs, 0)}% of the datasheet bandwidth).`,
+      `Calibration in the same run: 16 fetches per pixel from a 64² texture: **${f(cal['peak-fetch']?.fetchesPerS / 1e9, 0)} G fetches/s** (${f((100 * cal['peak-fetch']?.fetchesPerS) / 1e9 / p.texelGTs, 0)}% of the peak texel rate of all its SMs); texelFetch streaming the base level once per draw: **${f(cal.stream?.bytesPerS / 1e9, 0)} GB/s** (${f((100 * cal.stream?.bytesPerS) / 1e9 / p.memGBs, 0)}% of the datasheet bandwidth).`,
       '',
       '| technique | scale | level | fetches/frame | ms: cached · cached no mips · big mips · big no mips | memory cost: mips · no mips | G fetches/s: mips · no mips | est. MB/frame: mips · no mips | est. GB/s: mips · no mips |',
       '| --- | --- | --- | --- | --- | --- | --- | --- | --- |',

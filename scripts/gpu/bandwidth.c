@@ -169,14 +169,19 @@ static void draw_sweep(int i, void *ctx) {
 
 /* Fetches per frame and textured pixels from the u_probe read-out; mean mip level from the mip view. */
 static void read_probe(Tech *t, GLuint mipcode, GLuint samp, int width, int height, unsigned char *px, double out[4]) {
-    bind_tech(t, t->tex[0], 0);
-    uniform1i(t->prog, "u_probe", 1);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    uniform1i(t->prog, "u_probe", 0);
-    double fetches = 0, textured = 0;
-    for (long k = 0; k < (long)width * height; k++)
-        if (px[k * 4 + 1] >= 128) { fetches += px[k * 4]; textured++; }
+    /* the read-out exists only in the instrumented program (the page's own is not instrumented) */
+    double fetches = -1, textured = -1;
+    if (t->probe) {
+        Tech p = *t;
+        p.prog = t->probe;
+        bind_tech(&p, t->tex[0], 0);
+        uniform1i(t->probe, "u_probe", 1);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        fetches = 0, textured = 0;
+        for (long k = 0; k < (long)width * height; k++)
+            if (px[k * 4 + 1] >= 128) { fetches += px[k * 4]; textured++; }
+    }
     bind_tech(t, mipcode, samp);
     uniform1i(t->prog, "u_view", 1); /* VIEW_MIP: the albedo, unlit */
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -186,7 +191,7 @@ static void read_probe(Tech *t, GLuint mipcode, GLuint samp, int width, int heig
     double lod = 0, base = 0;
     long n = 0;
     for (long k = 0; k < (long)width * height; k++) {
-        if (px[k * 4 + 1] < 128) continue; /* sky in the probe: not textured */
+        if (t->probe && px[k * 4 + 1] < 128) continue; /* sky in the probe: not textured */
         double l = mp[k * 4] / 16.0;
         lod += l;
         if (l < 0.5) base++;
@@ -277,16 +282,25 @@ int main(int argc, char **argv) {
         t->prog = program(fs, slug);
         free(fs);
         if (!t->prog) { printf("{\"technique\":\"%s\",\"error\":\"compile failed\"}\n", slug); continue; }
+        snprintf(path, sizeof path, "%s/%s.probe.frag", dir, slug);
+        char *pfs = slurp(path, NULL);
+        t->probe = pfs ? program(pfs, slug) : 0;
+        free(pfs);
+        if (!t->probe) fprintf(stderr, "%s: no instrumented program, fetches not read\n", slug);
         snprintf(path, sizeof path, "%s/%s.uniforms", dir, slug);
         char *uni = slurp(path, NULL);
-        set_uniforms(t->prog, uni ? uni : "", width, height);
-        free(uni);
-        for (int u = 0; u < 4; u++) {
-            char nm[16];
-            snprintf(nm, sizeof nm, "iChannel%d", u);
-            uniform1i(t->prog, nm, u);
-            t->tex[u] = 0;
+        GLuint progs[2] = {t->prog, t->probe};
+        for (int q = 0; q < 2; q++) {
+            if (!progs[q]) continue;
+            set_uniforms(progs[q], uni ? uni : "", width, height);
+            for (int u = 0; u < 4; u++) {
+                char nm[16];
+                snprintf(nm, sizeof nm, "iChannel%d", u);
+                uniform1i(progs[q], nm, u);
+            }
         }
+        free(uni);
+        for (int u = 0; u < 4; u++) t->tex[u] = 0;
         snprintf(path, sizeof path, "%s/%s.channels", dir, slug);
         char *ch = slurp(path, NULL), *s2 = NULL;
         for (char *line = ch ? strtok_r(ch, "\n", &s2) : NULL; line; line = strtok_r(NULL, "\n", &s2)) {
@@ -303,7 +317,10 @@ int main(int argc, char **argv) {
     double *ms = calloc((size_t)draws * rounds, sizeof(double));
     unsigned char *buf = malloc((size_t)width * height * 8);
     for (int si = 0; si < ns; si++) {
-        for (int t = 1; t < nt; t++) uniform1f(techs[t].prog, "u_scale", scales[si]);
+        for (int t = 1; t < nt; t++) {
+            uniform1f(techs[t].prog, "u_scale", scales[si]);
+            if (techs[t].probe) uniform1f(techs[t].probe, "u_scale", scales[si]);
+        }
         fprintf(stderr, "scale %g\n", scales[si]);
         time_interleaved(draws, rounds, warmup, draw_sweep, &sw, ms);
         printf("{\"technique\":\"untextured\",\"scale\":%g,\"variant\":\"none\",", scales[si]);

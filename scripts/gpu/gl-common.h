@@ -132,7 +132,8 @@ static GLuint texture_named(const char *dir, const char *name) {
     return textures[ntextures++].tex;
 }
 
-typedef struct { char slug[96]; GLuint prog; GLuint tex[4]; } Tech;
+/* prog: the program as the page draws it; probe: the same with LAB_INSTRUMENT (its u_probe read-out), 0 if none */
+typedef struct { char slug[96]; GLuint prog; GLuint probe; GLuint tex[4]; } Tech;
 
 /* Apply "name v0 v1 ..." lines to the program's active uniforms, by their declared types. */
 static void set_uniforms(GLuint prog, const char *text, int width, int height) {

@@ -164,17 +164,25 @@ export function renderGpuSection(s, chromium = []) {
 }
 
 /**
- * What is prepared but did not run, and the answers of the device tool to each try at a GPU
- * machine (docs/gpu-run/device-tries.txt, one line per try), so the next session starts from them.
+ * What is prepared but did not run, and the tries at a GPU machine (docs/gpu-run/device-tries.txt,
+ * one line per try: the device tool's answer verbatim, or "ran on …" for a try that got one). With
+ * a run on record the section lists the runs and counts the refusals; without one, every answer.
  */
 export function renderAttempts(tries, ran) {
   if (!tries || tries.length === 0) return [];
+  const runs = tries.filter((t) => /\bran on\b/.test(t));
   const missing = [!ran.chromium && 'the headless-Chromium attempt', !ran.bandwidth && 'the bandwidth sweep (claim 3 under memory pressure)'].filter(Boolean);
+  const line = (t) => `- ${t.replace(/\|/g, '/')}`;
   const out = ['### Attempts at a GPU machine', ''];
-  if (missing.length) out.push(`Prepared but **not run** (blocked: no GPU machine could be had): ${missing.join(' and ')}. The figures above are from the earlier run. The tries and the answers, verbatim:`, '');
+  if (runs.length > 0) {
+    out.push(`The figures above come from the last of these runs; the other ${tries.length - runs.length} tries were refused (the device tool's answers, verbatim, are in \`docs/gpu-run/device-tries.txt\`).`, '');
+    out.push(...runs.map(line), '');
+    if (missing.length) out.push(`Prepared but **not run**: ${missing.join(' and ')}.`, '');
+    return out;
+  }
+  if (missing.length) out.push(`Prepared but **not run** (blocked: no GPU machine could be had): ${missing.join(' and ')}. The tries and the answers, verbatim:`, '');
   else out.push('The tries before the run above and the answers, verbatim:', '');
-  for (const t of tries) out.push(`- ${t.replace(/\|/g, '/')}`);
-  out.push('');
+  out.push(...tries.map(line), '');
   return out;
 }
 

@@ -16,7 +16,7 @@ import { PNG } from 'pngjs';
 import { chromium } from 'playwright-core';
 import { createServer } from 'vite';
 import { GPU_ARGS, chromiumPath } from '../chromium.mjs';
-import { bandwidthSummary } from './bandwidth-section.mjs';
+import { bandwidthSummary, instrumented } from './bandwidth-section.mjs';
 import { variants } from './variants.mjs';
 import { annotateClaims, gpuSummary, renderChromium, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
 
@@ -52,6 +52,7 @@ async function prepare() {
     // every technique at its defaults, then the options whose cost the report compares
     const runs = [{ name: 'untextured', slug: 'untextured', params: {} }, ...slugs.map((slug) => ({ name: slug, slug, params: {} })), ...variants(slugs)];
     const { buildHistogramTables, LUT_SIZE } = await server.ssrLoadModule('/src/tiling/histogram.ts');
+    const { INSTRUMENT_DEFINE } = await server.ssrLoadModule('/src/shaders/prelude.ts');
     const textures = new Set();
     for (const run of runs) {
       // the tiling methods as in the report's section 1: objects=dominant, each method's own cost
@@ -65,6 +66,9 @@ async function prepare() {
       const st = await page.evaluate((s) => window.lab.drawState(s === 'untextured' ? s : undefined), run.slug);
       if (!st.source) throw new Error(`no source for ${run.name}`);
       writeFileSync(join(PAYLOAD, `${run.name}.frag`), st.source);
+      // the same program with the debug read-outs compiled in, for the bandwidth sweep's exact
+      // fetch count (u_probe); the page draws (and the harness times) the uninstrumented one
+      writeFileSync(join(PAYLOAD, `${run.name}.probe.frag`), instrumented(st.source, INSTRUMENT_DEFINE));
       const uni = Object.entries(st.uniforms)
         .filter(([k]) => !/^iChannel\d$/.test(k))
         .map(([k, v]) => `${k} ${(Array.isArray(v) ? v : [v]).join(' ')}`);
