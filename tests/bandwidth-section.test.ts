@@ -71,6 +71,8 @@ describe('bandwidth summary and claim 3 under memory pressure', () => {
     expect(tri.v['big-mip'].bytes).toBeCloseTo(3e6 * 5, 0);
     expect(b.claim3.limited).toHaveLength(0);
     expect(b.claim3.verdict).toMatch(/^never memory-limited: .*\+5%/);
+    // worst case big-nomip (4.2 against cached-nomip 4): biplanar 3.6 / 4.2 = -14%, cached 3.5 / 4 = -13%
+    expect(b.claim3.verdict).toContain("where the big texture costs triplanar most, biplanar's lead over triplanar is -13% with the cached texture and -14% with the big one");
   });
   it('judges biplanar only where triplanar is memory-limited', () => {
     // cached: biplanar slower (not counted); no mips at scale 8: triplanar +100%, biplanar faster

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 // @ts-expect-error: plain ES module of the GPU report script, no type declarations
-import { END, START, gpuSummary, gpuTargets, renderAttempts, renderGpuSection, spliceGpuSection } from '../scripts/gpu/gpu-section.mjs';
+import { END, START, cheapestBreaker, gpuSummary, gpuTargets, renderAttempts, renderGpuSection, spliceGpuSection } from '../scripts/gpu/gpu-section.mjs';
 // @ts-expect-error: plain ES module of the GPU report script, no type declarations
 import { variants } from '../scripts/gpu/variants.mjs';
 
@@ -100,5 +100,23 @@ describe('GPU verdicts in the claims table', () => {
     expect(withBw).toMatch(/\| 3 \|.*\*\*confirmed on this GPU\*\*; with a texture far larger than L2: \*\*never memory-limited\*\* \(see the GPU section\) \|/);
     expect(withBw).not.toMatch(/\| 8 \|.*far larger/);
     expect(annotateClaims(withBw, { ...s, bandwidth: { claim3: { verdict: 'never memory-limited: x' } } })).toBe(withBw);
+  });
+});
+
+describe('claim 8 with the cues of the repetition table', () => {
+  const sizes = [
+    { width: 1920, height: 1080, rows: { 'tiling-offset': { medianMs: 6 }, 'tiling-offset+blend=variance': { medianMs: 6.5 }, 'tiling-hex': { medianMs: 5.5 }, 'tiling-virtual': { medianMs: 5 }, 'tiling-voronoi': { medianMs: 12 } } },
+    { width: 3840, height: 2160, rows: { 'tiling-offset': { medianMs: 24 }, 'tiling-offset+blend=variance': { medianMs: 24.5 }, 'tiling-hex': { medianMs: 21 }, 'tiling-virtual': { medianMs: 19 }, 'tiling-voronoi': { medianMs: 43 } } },
+  ];
+  it('orders the methods that break every cue by GPU time and names the cheapest, and what is cheaper outside them', () => {
+    const c = cheapestBreaker(sizes, ['tiling-offset blend=linear', 'tiling-offset blend=variance', 'tiling-hex blend=linear']);
+    expect(c.text).toBe('1920x1080: hex blend=linear 5.500 ms < offset blend=linear 6.000 ms < offset blend=variance 6.500 ms; 3840x2160: hex blend=linear 21.000 ms < offset blend=linear 24.000 ms < offset blend=variance 24.500 ms');
+    expect(c.cheapest).toBe('tiling-hex blend=linear');
+    expect(c.cheaperOutside).toEqual(['tiling-virtual']);
+    expect(cheapestBreaker(sizes, [])).toBeNull();
+  });
+  it('names no cheapest when the order differs between sizes', () => {
+    const mixed = [sizes[0], { ...sizes[1], rows: { ...sizes[1].rows, 'tiling-offset': { medianMs: 20 } } }];
+    expect(cheapestBreaker(mixed, ['tiling-offset blend=linear', 'tiling-hex blend=linear']).cheapest).toBeNull();
   });
 });

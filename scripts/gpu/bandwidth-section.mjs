@@ -161,11 +161,15 @@ export function claim3UnderPressure(sweeps, peaks = {}) {
   if (cases.length === 0) verdict = 'not measured: no sweep with both triplanar and biplanar';
   else if (limited.length === 0) {
     verdict = `never memory-limited: the big texture costs triplanar at most ${pct(worst?.memoryCost)} over the cached one (${worst?.sweep}, scale ${worst?.scale}, ${worst?.variant}); the claim's condition does not arise with these textures`;
+    // what the big texture does to biplanar's lead where it costs triplanar the most
+    const cachedTwin = worst && cases.find((c) => c.sweep === worst.sweep && c.scale === worst.scale && c.variant === (worst.variant === 'big-mip' ? 'cached' : 'cached-nomip'));
+    const lead = cachedTwin ? `; where the big texture costs triplanar most, biplanar's lead over triplanar is ${pct(cachedTwin.d)} with the cached texture and ${pct(worst.d)} with the big one` : '';
     // why not, where the sweep's own calibration shows it: a draw cannot stream near the card's peak
     const stream = Math.max(...sweeps.map((sw) => sw.calib?.stream?.bytesPerS ?? NaN).filter(Number.isFinite));
     if (Number.isFinite(stream) && Number.isFinite(peaks.memGBs) && stream / 1e9 < 0.25 * peaks.memGBs) {
       verdict += `: a draw on this card streams at most ${(stream / 1e9).toFixed(0)} GB/s (texelFetch calibration, ${((100 * stream) / 1e9 / peaks.memGBs).toFixed(0)}% of its ${peaks.memGBs} GB/s), so its fragment work is limited elsewhere long before memory`;
     }
+    verdict += lead;
   } else {
     const faster = limited.every((c) => c.d < -SAME);
     const slower = limited.every((c) => c.d > SAME);

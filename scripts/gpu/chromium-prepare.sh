@@ -26,6 +26,8 @@ mkdir -p $T/rest && for f in al2023 swiftshader fonts; do brotli -d -c $T/packag
 # (see ../shared/gpu/README.md: l.c and fh.json there), if that file is at hand
 if [ -f ../shared/gpu/l.c ]; then gcc -shared -fPIC -O2 -o $P/p2/libfh.so ../shared/gpu/l.c -ldl && cp ../shared/gpu/fh.json $P/p2/; fi
 npx vite build --outDir $P/p2/dist --emptyOutDir >/dev/null
+# the same without minifying: readable function names in the probe's CPU profiles
+npx vite build --minify false --outDir $P/p2/dist-names --emptyOutDir >/dev/null
 cp scripts/gpu/chromium-probe.py $P/p2/probe.py
 cp scripts/gpu/chromium-run.sh $P/p2/run.sh
 # the shipped text of the file the probe edits in the page (the edit -> frame figure)

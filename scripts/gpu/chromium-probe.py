@@ -27,6 +27,14 @@ socketserver.ThreadingTCPServer.allow_reuse_address = True
 srv = socketserver.ThreadingTCPServer(('127.0.0.1', PORT), functools.partial(Quiet, directory=DIST))
 threading.Thread(target=srv.serve_forever, daemon=True).start()
 BASE_URL = f'http://127.0.0.1:{PORT}/'
+# the same lab built without minifying (chromium-prepare.sh), served beside it: the CPU profiles'
+# function names are readable there; the figures above all come from the shipped (minified) build
+NAMES = DIST.rstrip('/') + '-names'
+NAMES_URL = None
+if os.path.isdir(NAMES):
+    srv2 = socketserver.ThreadingTCPServer(('127.0.0.1', PORT + 1), functools.partial(Quiet, directory=NAMES))
+    threading.Thread(target=srv2.serve_forever, daemon=True).start()
+    NAMES_URL = f'http://127.0.0.1:{PORT + 1}/'
 
 
 class Chrome:
@@ -164,19 +172,22 @@ FIRST_FRAME = "window.lab?window.lab.ready.then(()=>performance.now()):Promise.r
 
 # Per technique: the app's switch (compile, link, first frame drawn, a 1-pixel readPixels waits for
 # it) beside a bare compile+link+draw of the same assembled source in a fresh context (a random
-# comment defeats the program cache), as bench.mjs's raw baseline does.
+# constant in the code defeats the program caches of the browser, ANGLE and the driver).
 COMPILE = """(async()=>{await window.lab.ready;
 const gl=document.getElementById('view').getContext('webgl2');const px=new Uint8Array(4);
 const vs='#version 300 es\\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}';
+// a never-seen program: a constant the compiled code keeps, so no program or pipeline cache answers
+const nonce=s=>s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');
 const raw=(src,w,h)=>{const c=document.createElement('canvas');c.width=w;c.height=h;const g=c.getContext('webgl2');const t0=performance.now();
  const mk=(ty,s)=>{const sh=g.createShader(ty);g.shaderSource(sh,s);g.compileShader(sh);return sh;};const p=g.createProgram();
- g.attachShader(p,mk(g.VERTEX_SHADER,vs));g.attachShader(p,mk(g.FRAGMENT_SHADER,src+'\\n// '+Math.random()));g.linkProgram(p);g.useProgram(p);
+ g.attachShader(p,mk(g.VERTEX_SHADER,vs));g.attachShader(p,mk(g.FRAGMENT_SHADER,nonce(src)));g.linkProgram(p);g.useProgram(p);
  g.uniform3f(g.getUniformLocation(p,'iResolution'),w,h,1);g.bindVertexArray(g.createVertexArray());g.drawArrays(g.TRIANGLES,0,3);
  g.readPixels(0,0,1,1,g.RGBA,g.UNSIGNED_BYTE,new Uint8Array(4));const ms=performance.now()-t0;const ok=g.getProgramParameter(p,g.LINK_STATUS);
  g.getExtension('WEBGL_lose_context')?.loseContext();return ok?ms:-1;};
 const ts=window.lab.techniques().filter(t=>!t.slug.startsWith('user-')).map(t=>t.slug);const rows=[];
-for(const s of ts.concat(ts)){const t0=performance.now();await window.lab.set({technique:s});gl.readPixels(0,0,1,1,gl.RGBA,gl.UNSIGNED_BYTE,px);
- const sw=performance.now()-t0;const src=window.lab.source();rows.push({technique:s,switchMs:sw,rawMs:raw(src,%d,%d),errors:window.lab.errors().length});}
+for(const s of ts.concat(ts)){let frames=0,on=true;const count=()=>{if(on){frames++;requestAnimationFrame(count);}};requestAnimationFrame(count);
+ const t0=performance.now();await window.lab.set({technique:s});gl.readPixels(0,0,1,1,gl.RGBA,gl.UNSIGNED_BYTE,px);
+ const sw=performance.now()-t0;on=false;const src=window.lab.source();rows.push({technique:s,switchMs:sw,frames,rawMs:raw(src,%d,%d),errors:window.lab.errors().length});}
 return rows;})()"""
 
 # Editing the running technique's file in the page (the editor's path, no dev server): edit ->
@@ -184,41 +195,136 @@ return rows;})()"""
 EDIT = """(async()=>{await window.lab.set({technique:'triplanar'});const f='techniques/triplanar.glsl';
 const gl=document.getElementById('view').getContext('webgl2');const px=new Uint8Array(4);
 const src=%s;
-if(!src.includes('fragColor = sceneColor(h, albedo);'))return {error:'triplanar.glsl (shipped text) missing or changed'};
+const last=[...src.matchAll(/^(\\s*fragColor = )(.+);\\s*$/gm)].pop();
+if(!last)return {error:'triplanar.glsl (shipped text) missing, or it has no line "fragColor = ...;"'};
+const at=last.index,line=last[0];
 const out=[];for(let i=0;i<%d;i++){const v0=window.lab.programVersion();const t0=performance.now();
- await window.lab.edit(f,src.replace('fragColor = sceneColor(h, albedo);','fragColor = sceneColor(h, albedo) * '+(1-i*0.01).toFixed(2)+';'));
+ await window.lab.edit(f,src.slice(0,at)+last[1]+'('+last[2]+') * '+(1-i*0.01).toFixed(2)+';'+src.slice(at+line.length));
  gl.readPixels(0,0,1,1,gl.RGBA,gl.UNSIGNED_BYTE,px);out.push({ms:performance.now()-t0,swapped:window.lab.programVersion()>v0});}
 await window.lab.revert(f);return {edits:out,errors:window.lab.errors().length};})()"""
 
-FRAMES = "new Promise(r=>setTimeout(()=>r(window.lab.frameStats()),4000))"
+# Why a switch costs more than a bare compile: the same assembled source (the running technique's)
+# compiled in a fresh context three ways, interleaved: in place (compile, link, draw, readPixels),
+# and with KHR_parallel_shader_compile, its COMPLETION_STATUS polled once per animation frame (as
+# the app does) or from a message-channel loop (as soon as the page is free), then drawn. Beside
+# them the animation-frame interval.
+COMPILE_PATHS = """(async()=>{await window.lab.ready;
+const vs='#version 300 es\\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}';
+// a never-seen program: a constant the compiled code keeps, so no program or pipeline cache answers
+const nonce=s=>s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');
+const raf=()=>new Promise(r=>requestAnimationFrame(r));
+const mc=new MessageChannel();let wake=null;mc.port1.onmessage=()=>{const w=wake;wake=null;w&&w();};
+const spin=()=>new Promise(r=>{wake=r;mc.port2.postMessage(0);});
+const one=async(src,mode,w,h)=>{const c=document.createElement('canvas');c.width=w;c.height=h;const g=c.getContext('webgl2');
+ const ext=g.getExtension('KHR_parallel_shader_compile');const t0=performance.now();
+ const mk=(ty,s)=>{const sh=g.createShader(ty);g.shaderSource(sh,s);g.compileShader(sh);return sh;};const p=g.createProgram();
+ g.attachShader(p,mk(g.VERTEX_SHADER,vs));g.attachShader(p,mk(g.FRAGMENT_SHADER,nonce(src)));g.linkProgram(p);
+ let polls=0;if(mode!=='sync'&&ext){while(!g.getProgramParameter(p,0x91B1)){polls++;await (mode==='raf'?raf():spin());}}
+ const linked=performance.now()-t0;
+ g.useProgram(p);g.uniform3f(g.getUniformLocation(p,'iResolution'),w,h,1);g.bindVertexArray(g.createVertexArray());g.drawArrays(g.TRIANGLES,0,3);
+ g.readPixels(0,0,1,1,g.RGBA,g.UNSIGNED_BYTE,new Uint8Array(4));const ms=performance.now()-t0;const ok=g.getProgramParameter(p,g.LINK_STATUS);
+ g.getExtension('WEBGL_lose_context')?.loseContext();return {mode,ms:ok?ms:-1,linkedMs:linked,polls,parallel:Boolean(ext)};};
+const iv=[];let last=await raf();for(let i=0;i<30;i++){const t=await raf();iv.push(t-last);last=t;}
+const rows=[];
+for(const tech of %s){await window.lab.set({technique:tech});const src=window.lab.source();
+ for(let r=0;r<%d;r++)for(const mode of ['sync','raf','spin'])rows.push({technique:tech,...await one(src,mode,%d,%d)});}
+return {rafIntervalMs:iv,rows};})()"""
+
+# One first visit of a technique (compile, link, first frame, a readPixels waits for it), for a profile.
+SWITCH_ONE = """(async()=>{await window.lab.ready;const gl=document.getElementById('view').getContext('webgl2');
+const t0=performance.now();await window.lab.set({technique:%s});gl.readPixels(0,0,1,1,gl.RGBA,gl.UNSIGNED_BYTE,new Uint8Array(4));
+return performance.now()-t0;})()"""
+
+FRAMES = "new Promise(r=>setTimeout(()=>r({...window.lab.frameStats(),isolated:self.crossOriginIsolated}),4000))"
+
+
+def profile_summary(prof, n=16):
+    """Self and inclusive time per function (name, file, line) of a V8 CPU profile, in ms."""
+    nodes = {x['id']: x for x in prof['nodes']}
+    parent = {ch: x['id'] for x in prof['nodes'] for ch in x.get('children', [])}
+
+    def key(x):
+        f = x['callFrame']
+        return f"{f['functionName'] or '(anonymous)'} {f['url'].rsplit('/', 1)[-1]}:{f['lineNumber'] + 1}"
+    own, incl = {}, {}
+    deltas, samples = prof.get('timeDeltas', []), prof.get('samples', [])
+    for i, sid in enumerate(samples):
+        d = (deltas[i + 1] if i + 1 < len(deltas) else 0) / 1000
+        k = key(nodes[sid])
+        own[k] = own.get(k, 0) + d
+        seen, j = set(), sid
+        while j is not None:
+            kk = key(nodes[j])
+            if kk not in seen:
+                incl[kk] = incl.get(kk, 0) + d
+                seen.add(kk)
+            j = parent.get(j)
+
+    def top(m):
+        return [[k, round(v, 2)] for k, v in sorted(m.items(), key=lambda kv: -kv[1])[:n]]
+    return {'sampledMs': round(sum(own.values()), 1), 'self': top(own), 'inclusive': top(incl)}
+
+
+def cpu_profile(c, expr, timeout=120):
+    """The expression's value (ms) and a CPU profile of the page while it ran (100 µs sampling)."""
+    c.call('Profiler.enable', {}, 30, c.sid)
+    c.call('Profiler.setSamplingInterval', {'interval': 100}, 30, c.sid)
+    c.call('Profiler.start', {}, 30, c.sid)
+    ms = c.eval(expr, timeout)
+    prof = c.call('Profiler.stop', {}, 60, c.sid)['result']['profile']
+    return {'ms': ms, **profile_summary(prof)}
+
+
+def profiles(c, text):
+    """Where a first visit and an edit spend the page's main thread (the unminified build, gui=0; a
+    page with the panel is left out: its text makes this headless build's font code abort)."""
+    c.navigate(NAMES_URL + '?technique=triplanar&size=480x270&gui=0&t=2')
+    time.sleep(0.3)
+    c.eval(READY, 60)
+    time.sleep(1.0)
+    return {'switch-gui0': cpu_profile(c, SWITCH_ONE % json.dumps('tiling-hex')),
+            'edit-gui0': cpu_profile(c, EDIT % (json.dumps(text), 1))}
 
 
 def responsiveness(c, tag):
-    """The bench figures that need no dev server, on a 480x270 canvas as bench.mjs uses."""
+    """The bench figures that need no dev server, on a 480x270 canvas as bench.mjs uses. Each step
+    stands alone: one that fails (or a browser that dies) leaves its error and keeps the others."""
     q = '?technique=triplanar&size=480x270&gui=0'
     out = {'size': '480x270'}
-    ff = []
-    for i in range(RUNS):
-        c.navigate(BASE_URL + q + f'&t={i}')
+
+    def step(name, fn):
+        try:
+            out[name] = fn()
+        except Exception as e:
+            out[name] = {'error': str(e)}
+
+    def first_frames():
+        ff = []
+        for i in range(RUNS):
+            c.navigate(BASE_URL + q + f'&t={i}')
+            time.sleep(0.3)
+            ff.append(c.eval(FIRST_FRAME, 120))
+        return ff
+
+    def fresh():
+        c.navigate(BASE_URL + q + '&t=2')
         time.sleep(0.3)
-        ff.append(c.eval(FIRST_FRAME, 120))
-    out['firstFrameMs'] = ff
-    out['compile'] = c.eval(COMPILE % (480, 270), 300)
-    c.navigate(BASE_URL + q + '&t=2')
-    time.sleep(0.3)
-    c.eval(READY, 60)
+        c.eval(READY, 60)
+
     edit_file = os.environ.get('PROBE_EDIT_FILE', os.path.join(os.path.dirname(os.path.abspath(DIST)), 'triplanar.glsl'))
     try:
         text = open(edit_file).read()
     except OSError:
         text = ''
-    out['edit'] = c.eval(EDIT % (json.dumps(text), RUNS), 120)
-    c.navigate(BASE_URL + q)
-    time.sleep(0.3)
-    c.eval(READY, 60)
-    out['frameStats'] = c.eval(FRAMES, 60)
+    techs = json.dumps(['triplanar', 'tiling-histogram'])
+    step('firstFrameMs', first_frames)
+    step('compile', lambda: c.eval(COMPILE % (480, 270), 300))
+    step('edit', lambda: (fresh(), c.eval(EDIT % (json.dumps(text), RUNS), 120))[1])
+    step('frameStats', lambda: (fresh(), c.eval(FRAMES, 60))[1])
+    step('compilePaths', lambda: c.eval(COMPILE_PATHS % (techs, RUNS, 480, 270), 300))
+    if NAMES_URL:
+        step('profiles', lambda: profiles(c, text))
     return out
-
 
 base = ['--headless=shell', '--no-sandbox', '--no-zygote', '--disable-dev-shm-usage', '--ignore-gpu-blocklist',
         '--disable-gpu-sandbox', '--disable-background-networking', '--use-gl=angle', '--enable-logging=stderr', '--v=0']

@@ -152,6 +152,10 @@ export function renderGpuSection(s, chromium = []) {
   out.push(...renderAttempts(s.deviceTries, { chromium: chromium.length > 0, bandwidth: Boolean(s.bandwidth) }));
   out.push('### Claims 3 and 8 on the GPU', '', '| claim | measurement (GPU) | verdict (GPU) |', '| --- | --- | --- |');
   for (const c of s.claims) out.push(`| ${c.claim} | ${c.measurement} | ${c.verdict} |`);
+  const cb = s.breakers && cheapestBreaker(s.sizes, s.breakers);
+  if (cb) {
+    out.push(`| The best real-time choice among the methods that break all three tiling cues on every texture of section 5 (${s.breakers.join(', ')}) | ${cb.text} | ${cb.cheapest ? `**${cb.cheapest}** is the cheapest of them at every size` : 'no one method is the cheapest of them at every size'}${cb.cheaperOutside.length ? `; cheaper still, but leaving a cue: ${cb.cheaperOutside.join(', ')}` : ''} |`);
+  }
   const bw = s.bandwidth?.claim3;
   if (bw && bw.cases.length > 0) {
     const lim = bw.limited.length ? bw.limited : bw.cases.filter((c) => c.variant.startsWith('big'));
@@ -184,6 +188,29 @@ export function renderAttempts(tries, ran) {
   else out.push('The tries before the run above and the answers, verbatim:', '');
   out.push(...tries.map(line), '');
   return out;
+}
+
+/**
+ * Claim 8 with quality from the report's repetition table: the cheapest on the GPU of the methods
+ * (and blends) that break all three tiling cues on every texture there. `breakers`: their labels as
+ * the table names them ("tiling-offset blend=variance"; a technique without a blend by its slug),
+ * from the report's own rule (src/report/markdown-repetition.ts brokenBy). The GPU harness names a
+ * blend other than the default as slug+blend=… (scripts/gpu/variants.mjs).
+ */
+export function cheapestBreaker(sizes, breakers) {
+  if (!breakers || breakers.length === 0) return null;
+  const gpuName = (label) => label.replace(/ blend=linear$/, '').replace(/ blend=/, '+blend=');
+  const per = sizes.map((s) => {
+    const timed = breakers.map((b) => [b, s.rows[gpuName(b)]?.medianMs]).filter(([, v]) => Number.isFinite(v)).sort((a, b) => a[1] - b[1]);
+    return { size: `${s.width}x${s.height}`, timed };
+  });
+  const text = per.map((p) => `${p.size}: ${p.timed.map(([b, v]) => `${b.replace('tiling-', '')} ${v.toFixed(3)} ms`).join(' < ')}`).join('; ');
+  const first = [...new Set(per.map((p) => p.timed[0]?.[0]).filter(Boolean))];
+  const cheapest = first.length === 1 ? first[0] : null;
+  // the repetition breakers at their defaults that are cheaper at every size but not in the list
+  const others = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual', 'tiling-hex', 'tiling-histogram'].filter((m) => !breakers.some((b) => gpuName(b) === m));
+  const cheaperOutside = cheapest ? others.filter((m) => sizes.every((s) => s.rows[m]?.medianMs < s.rows[gpuName(cheapest)]?.medianMs)) : [];
+  return { text, cheapest, cheaperOutside };
 }
 
 /** Replace the GPU section of a report (or append it). */

@@ -124,7 +124,22 @@ async function prepare() {
   console.log(`prepared ${OUT}/ (${files} payload files). Next: on the GPU machine, carrying .gpu and .gl, run: bash .gpu/run.sh`);
 }
 
-function ingest(dir) {
+/** The labels of the methods (and blends) that break all three tiling cues on every texture of the report's repetition table. */
+async function allCueBreakers() {
+  if (!existsSync('docs/repetition.json')) return null;
+  const data = JSON.parse(readFileSync('docs/repetition.json', 'utf8'));
+  const server = await createServer({ server: { middlewareMode: true }, appType: 'custom', logLevel: 'error' });
+  try {
+    const { brokenBy } = await server.ssrLoadModule('/src/report/markdown-repetition.ts');
+    const label = (r) => `${r.technique}${r.blend ? ` blend=${r.blend}` : ''}`;
+    const labels = [...new Set(data.rows.filter((r) => r.technique !== 'tiling-repeat').map(label))];
+    return labels.filter((l) => data.rows.filter((r) => label(r) === l).every((r) => brokenBy(data, r).length === 3));
+  } finally {
+    await server.close();
+  }
+}
+
+async function ingest(dir) {
   if (!dir || !existsSync(dir)) throw new Error(`ingest: folder "${dir}" with the harness output not found`);
   const info = existsSync(join(dir, 'gpu-info.txt')) ? readFileSync(join(dir, 'gpu-info.txt'), 'utf8') : '';
   const runs = readdirSync(dir)
@@ -146,6 +161,7 @@ function ingest(dir) {
   summary.deviceTries = files.includes('device-tries.txt') ? readFileSync(join(dir, 'device-tries.txt'), 'utf8').split('\n').filter((l) => l.trim()) : [];
   summary.chromiumMeasures = measures;
   summary.chromiumBench = bench;
+  summary.breakers = await allCueBreakers();
   writeFileSync('docs/report-gpu.json', `${JSON.stringify(summary, null, 2)}\n`);
   summary.chromiumLines = renderChromium(tries, measures, bench, facts, summary.sizes);
   const report = existsSync('docs/report.md') ? readFileSync('docs/report.md', 'utf8') : '# Report\n';
@@ -155,7 +171,7 @@ function ingest(dir) {
 
 const [cmd, arg] = process.argv.slice(2);
 if (cmd === 'prepare') await prepare();
-else if (cmd === 'ingest') ingest(arg);
+else if (cmd === 'ingest') await ingest(arg);
 else {
   console.error('usage: npm run report:gpu -- prepare | ingest <dir>');
   process.exit(2);
