@@ -116,7 +116,7 @@ describe('claim 8 with the cues of the repetition table', () => {
     expect(cheapestBreaker(sizes, [])).toBeNull();
   });
   it('names no cheapest when the order differs between sizes', () => {
-    const mixed = [sizes[0], { ...sizes[1], rows: { ...sizes[1].rows, 'tiling-offset': { medianMs: 20 } } }];
+    const mixed = [sizes[0], { ...sizes[1]!, rows: { ...sizes[1]!.rows, 'tiling-offset': { medianMs: 20 } } }];
     expect(cheapestBreaker(mixed, ['tiling-offset blend=linear', 'tiling-hex blend=linear']).cheapest).toBeNull();
   });
 });
