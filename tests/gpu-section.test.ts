@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 // @ts-expect-error: plain ES module of the GPU report script, no type declarations
-import { END, START, cheapestBreaker, gpuSummary, gpuTargets, renderAttempts, renderGpuSection, spliceGpuSection } from '../scripts/gpu/gpu-section.mjs';
+import { END, START, annotateRepetition, cheapestBreaker, gpuSummary, gpuTargets, renderAttempts, renderGpuSection, spliceGpuSection } from '../scripts/gpu/gpu-section.mjs';
 // @ts-expect-error: plain ES module of the GPU report script, no type declarations
 import { variants } from '../scripts/gpu/variants.mjs';
 
@@ -120,3 +120,31 @@ describe('claim 8 with the cues of the repetition table', () => {
     expect(cheapestBreaker(mixed, ['tiling-offset blend=linear', 'tiling-hex blend=linear']).cheapest).toBeNull();
   });
 });
+
+describe('GPU cost in the repetition table', () => {
+  const table = [
+    '## 5. Repetition',
+    '',
+    '| texture | method | fetches (texture + table) | × repeat (SwiftShader) | phase | cues broken |',
+    '| --- | --- | --- | --- | --- | --- |',
+    '| stones | tiling-repeat | 1.00 + 0.00 | 1.00 | 1.000 | — |',
+    '| stones | tiling-hex blend=variance | 4.00 + 0.00 | 2.51 | 0.005 | phase |',
+    '| bricks | tiling-hex blend=linear | 3.00 + 0.00 | 2.33 | 0.004 | phase |',
+    '',
+    'after',
+  ].join('\n');
+  const summary = { renderer: 'GPU X/PCIe', sizes: [{ width: 1920, height: 1080, rows: { 'tiling-repeat': { medianMs: 4 }, 'tiling-hex+blend=variance': { medianMs: 6 }, 'tiling-hex': { medianMs: 5 } } }] };
+  it('adds a column after the SwiftShader cost, stones rows only, and replaces it on a second run', () => {
+    const once = annotateRepetition(table, summary);
+    expect(once).toContain('| texture | method | fetches (texture + table) | × repeat (SwiftShader) | × repeat (GPU: GPU X, 1920×1080, orbit view, stones) | phase | cues broken |');
+    expect(once).toContain('| --- | --- | --- | --- | --- | --- | --- |');
+    expect(once).toContain('| stones | tiling-repeat | 1.00 + 0.00 | 1.00 | 1.00 | 1.000 | — |');
+    expect(once).toContain('| stones | tiling-hex blend=variance | 4.00 + 0.00 | 2.51 | 1.50 | 0.005 | phase |');
+    expect(once).toContain('| bricks | tiling-hex blend=linear | 3.00 + 0.00 | 2.33 | — | 0.004 | phase |');
+    expect(once).toContain('\n\nafter');
+    const faster = { ...summary, sizes: [{ ...summary.sizes[0]!, rows: { ...summary.sizes[0]!.rows, 'tiling-hex+blend=variance': { medianMs: 8 } } }] };
+    expect(annotateRepetition(once, faster)).toBe(annotateRepetition(table, faster));
+    expect(annotateRepetition(table, { renderer: 'x', sizes: [] })).toBe(table);
+  });
+});
+

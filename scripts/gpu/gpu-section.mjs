@@ -245,3 +245,40 @@ export function annotateClaims(report, summary) {
     })
     .join('\n');
 }
+
+const REPETITION_HEAD = '| texture | method | fetches (texture + table) | × repeat (SwiftShader) |';
+
+/**
+ * Put the GPU cost beside the SwiftShader one in the report's repetition table (section 5): a
+ * column "× repeat (GPU…)" after "× repeat (SwiftShader)", each method's 1920×1080 median over the
+ * plain repeat's. The harness draws the orbit view (this table: the top view) with the page's default
+ * texture, stones: bricks rows get "—".
+ * Idempotent: a column added before is replaced.
+ */
+export function annotateRepetition(report, summary) {
+  const size = summary.sizes?.find((s) => s.width === 1920) ?? summary.sizes?.[0];
+  const repeat = size?.rows['tiling-repeat']?.medianMs;
+  if (!size || !Number.isFinite(repeat)) return report;
+  const gpu = summary.renderer.replace(/\/.*$/, '');
+  const column = `× repeat (GPU: ${gpu}, ${size.width}×${size.height}, orbit view, stones)`;
+  const gpuName = (label) => label.replace(/ blend=linear$/, '').replace(/ blend=/, '+blend=');
+  const lines = report.split('\n');
+  const at = lines.findIndex((l) => l.startsWith(REPETITION_HEAD));
+  if (at < 0) return report;
+  const had = lines[at].split(' | ')[4]?.startsWith('× repeat (GPU');
+  const put = (line, cell) => {
+    const cells = line.split(' | ');
+    if (had) cells[4] = cell;
+    else cells.splice(4, 0, cell);
+    return cells.join(' | ');
+  };
+  lines[at] = put(lines[at], column);
+  lines[at + 1] = put(lines[at + 1], '---');
+  for (let i = at + 2; i < lines.length && lines[i].startsWith('| '); i++) {
+    const [texture, method] = lines[i].split(' | ').map((c) => c.replace(/^\| /, ''));
+    const ms = size.rows[gpuName(method)]?.medianMs;
+    lines[i] = put(lines[i], texture === 'stones' && Number.isFinite(ms) ? (ms / repeat).toFixed(2) : '—');
+  }
+  return lines.join('\n');
+}
+

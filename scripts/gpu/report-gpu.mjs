@@ -18,7 +18,7 @@ import { createServer } from 'vite';
 import { GPU_ARGS, chromiumPath } from '../chromium.mjs';
 import { bandwidthSummary, instrumented } from './bandwidth-section.mjs';
 import { variants } from './variants.mjs';
-import { annotateClaims, gpuSummary, renderChromium, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
+import { annotateClaims, annotateRepetition, gpuSummary, renderChromium, renderGpuSection, spliceGpuSection } from './gpu-section.mjs';
 
 const OUT = '.gpu';
 const PAYLOAD = join(OUT, 'payload');
@@ -165,7 +165,7 @@ async function ingest(dir) {
   writeFileSync('docs/report-gpu.json', `${JSON.stringify(summary, null, 2)}\n`);
   summary.chromiumLines = renderChromium(tries, measures, bench, facts, summary.sizes);
   const report = existsSync('docs/report.md') ? readFileSync('docs/report.md', 'utf8') : '# Report\n';
-  writeFileSync('docs/report.md', annotateClaims(spliceGpuSection(report, renderGpuSection(summary, tries)), summary));
+  writeFileSync('docs/report.md', annotateRepetition(annotateClaims(spliceGpuSection(report, renderGpuSection(summary, tries)), summary), summary));
   console.log(`wrote docs/report-gpu.json and the GPU section of docs/report.md (${summary.renderer})`);
 }
 

@@ -11,7 +11,7 @@ import { TILING } from '../registry/tiling';
 import { THRESHOLDS } from './claims';
 import { keepGpuSection, reportMarkdown } from './markdown';
 // @ts-expect-error: plain ES module shared with the GPU report script, no type declarations
-import { annotateClaims } from '../../scripts/gpu/gpu-section.mjs';
+import { annotateClaims, annotateRepetition } from '../../scripts/gpu/gpu-section.mjs';
 import { BLEND_KS, REPEAT, type ReportData, type ReportImage, type ReportOptions, REPORT_TIME, TILING_METHODS, VIEWS, type ViewName } from './types';
 
 export interface Shot extends ReportImage {
@@ -162,9 +162,13 @@ export function writeReport(out: string, r: RunResult): string {
   for (const s of r.shots) writeFileSync(join(out, 'report', s.file), s.png);
   const md = join(out, 'report.md');
   let text = keepGpuSection(reportMarkdown(r.data), existsSync(md) ? readFileSync(md, 'utf8') : '');
-  // the GPU verdicts of claims 3 and 8 stand beside the SwiftShader ones (npm run report:gpu)
+  // the GPU verdicts of claims 3 and 8 and the GPU cost of each repetition method stand beside
+  // the SwiftShader ones (npm run report:gpu)
   const gpu = join(out, 'report-gpu.json');
-  if (existsSync(gpu)) text = annotateClaims(text, JSON.parse(readFileSync(gpu, 'utf8')) as unknown);
+  if (existsSync(gpu)) {
+    const summary = JSON.parse(readFileSync(gpu, 'utf8')) as unknown;
+    text = annotateRepetition(annotateClaims(text, summary), summary);
+  }
   writeFileSync(md, text);
   return md;
 }
