@@ -36,3 +36,46 @@ test('the first frame waits for its textures, which load while the program compi
   await expectRendered(page);
   expect(consoleErrors).toEqual([]);
 });
+
+// Resizing the drawing buffer waits for the GPU process; done in the first frame, it waited for the
+// whole pipeline build of the program's warm-up draw (200-400 ms on SwiftShader). The layout is set
+// and the buffer sized before that draw, so no frame resizes it: with a fixed size and with the
+// default layout (editor, panel), where the canvas follows its CSS box.
+for (const query of [`technique=triplanar&t=2&${SMALL}`, 'technique=triplanar&t=2']) {
+  test(`the canvas has its final size before the first draw, no frame resizes it (${query.includes('size') ? 'size=WxH' : 'default layout'})`, async ({ page, consoleErrors }) => {
+    await page.addInitScript(() => {
+      const w = window as unknown as { resizes: { inFrame: boolean; value: number }[] };
+      w.resizes = [];
+      // inside an animation-frame callback (the app's frames) or not (its start-up)
+      let inFrame = false;
+      const raf = window.requestAnimationFrame.bind(window);
+      window.requestAnimationFrame = (cb) =>
+        raf((t) => {
+          inFrame = true;
+          try {
+            cb(t);
+          } finally {
+            inFrame = false;
+          }
+        });
+      for (const prop of ['width', 'height'] as const) {
+        const d = Object.getOwnPropertyDescriptor(HTMLCanvasElement.prototype, prop)!;
+        Object.defineProperty(HTMLCanvasElement.prototype, prop, {
+          ...d,
+          set(this: HTMLCanvasElement, v: number) {
+            if (this.id === 'view') w.resizes.push({ inFrame, value: v });
+            d.set!.call(this, v);
+          },
+        });
+      }
+    });
+    await page.goto(`/?${query}`);
+    await page.waitForFunction(() => window.lab !== undefined);
+    await page.evaluate(() => window.lab?.ready);
+    const r = await page.evaluate(() => (window as unknown as { resizes: { inFrame: boolean; value: number }[] }).resizes);
+    expect(r.filter((x) => !x.inFrame).length, 'sized before the first frame').toBeGreaterThan(0);
+    expect(r.filter((x) => x.inFrame), 'no frame resized the drawing buffer').toEqual([]);
+    await expectRendered(page);
+    expect(consoleErrors).toEqual([]);
+  });
+}

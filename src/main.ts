@@ -26,6 +26,7 @@ import { acceptFiles } from './gui/file-drop';
 import { openImageFile, pickFile as pickOneFile, watchPageDrops } from './capture/png-drop';
 import { addCaptureControls } from './gui/capture-controls';
 import { startLayout } from './gui/layout';
+import { isPhone } from './gui/layout-plan';
 import { SHADERTOY_SAMPLER } from './shadertoy/export';
 import { measureHost } from './app/hosts';
 
@@ -62,6 +63,20 @@ function main(): void {
   // the editor (CodeMirror, half the app's code) comes in its own chunk, only with the GUI on, and
   // loads while the program compiles
   const editorModule = app.gui ? import('./gui/editor') : undefined;
+  // the page's layout first (editor shown or not, panel shown or not): the canvas has its final
+  // size when prepare() sizes the drawing buffer, so the first frame need not resize it, which
+  // would wait for the GPU process to finish building the program's pipeline
+  const editorEl = byId('editor');
+  let editor: Editor | undefined; // once its chunk is in
+  const editorOpen = preference(storage, EDITOR_KEY);
+  const setEditorOpen = (open: boolean): void => {
+    editorEl.hidden = !open || !editorModule;
+    editorOpen.set(open);
+  };
+  setEditorOpen(heldBack.length > 0 || (editorOpen.get() ?? window.innerWidth >= 1200));
+  const panelEl = byId('panel');
+  panelEl.hidden = !app.gui; // gui=0 is a clean view: no panel (createPanel keeps it so)
+  const layout = startLayout(app, byId('stage'), editorEl, panelEl);
   app.prepare(); // the program compiles and the textures load while the controls are built
 
   const loadFile = (channel: number, file: File): void => {
@@ -89,15 +104,6 @@ function main(): void {
   // a dropped PNG the lab saved reopens its view; any other image goes to iChannel0
   const dropImage = (f: File): void => void openImageFile(f, () => loadFile(0, f), (m) => app.warn(m));
   const pickFile = acceptFiles(canvas, { loadImage: loadFile, importText, dropImage });
-
-  const editorEl = byId('editor');
-  let editor: Editor | undefined; // once its chunk is in
-  const editorOpen = preference(storage, EDITOR_KEY);
-  const setEditorOpen = (open: boolean): void => {
-    editorEl.hidden = !open || !editorModule;
-    editorOpen.set(open);
-  };
-  setEditorOpen(editorOpen.get() ?? window.innerWidth >= 1200);
 
   const panel = createPanel(app, {
     pickFile,
@@ -130,12 +136,12 @@ function main(): void {
         },
       );
     },
-  }, byId('panel'));
+  }, panelEl);
   const openSavedPng = (): void =>
     pickOneFile('image/png', (f) => void openImageFile(f, (png) => app.warn(png ? `${f.name}: no view saved in this PNG (load it as a texture with "load image…")` : `${f.name}: not a PNG file (a saved view is a PNG saved by this lab)`), (m) => app.warn(m)));
   addCaptureControls(panel, app, byId('capture'), openSavedPng);
   watchPageDrops(dropImage);
-  const layout = startLayout(app, byId('stage'), editorEl, byId('panel'), () => panel.gui.close());
+  if (isPhone(window.innerWidth, window.innerHeight)) panel.gui.close(); // the picture first; the panel opens on a tap
   const updateSplit = createSplitOverlay(byId('viewport'), canvas, app);
   const urlChanged = syncUrl(app);
   // the address bar says what runs, not the values that were refused (each named in a warning)
@@ -191,7 +197,6 @@ function main(): void {
       editor?.notice();
     },
   });
-  if (heldBack.length > 0) setEditorOpen(true);
   void editorModule?.then(
     ({ createEditor }) => {
       editor = createEditor(editorEl, app, import.meta.env.DEV ? saveToDisk : undefined);

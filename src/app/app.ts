@@ -212,6 +212,9 @@ export class App {
    */
   prepare(): void {
     this.prepared = true;
+    // size the drawing buffer now, while the GPU process is idle: resized after the warm-up draw
+    // below, the first frame's resize waited for the whole pipeline build (~200-400 ms on SwiftShader)
+    this.resize();
     this.rebuild();
     const call = this.drawCall();
     if (!call || this.lost) return;

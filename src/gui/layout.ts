@@ -1,10 +1,11 @@
 // Applies the layout plan to the page: the stage's mode class and sizes, the canvas's aspect (CSS
-// variables read by style.css), and the panel folded on a phone. Follows window resizes, the
-// editor and panel being shown or hidden, and the aspect parameter.
+// variables read by style.css). Follows window resizes, the editor and panel being shown or hidden,
+// and the aspect parameter. Called before the controls are built (the canvas's size is known
+// before the first frame); folding the panel on a phone is the caller's, once the panel exists.
 import type { App } from '../app/app';
-import { aspectRatio, isPhone, planLayout } from './layout-plan';
+import { aspectRatio, planLayout } from './layout-plan';
 
-export function startLayout(app: App, stage: HTMLElement, editor: HTMLElement, panel: HTMLElement, fold: () => void): () => void {
+export function startLayout(app: App, stage: HTMLElement, editor: HTMLElement, panel: HTMLElement): () => void {
   const apply = (): void => {
     const ratio = aspectRatio(String(app.params.aspect ?? '16:9'));
     const p = planLayout({ width: window.innerWidth, height: window.innerHeight, editorOpen: !editor.hidden, panelShown: !panel.hidden, ratio });
@@ -19,7 +20,6 @@ export function startLayout(app: App, stage: HTMLElement, editor: HTMLElement, p
   new MutationObserver(apply).observe(editor, { attributes: true, attributeFilter: ['hidden'] });
   new MutationObserver(apply).observe(panel, { attributes: true, attributeFilter: ['hidden'] });
   window.addEventListener('resize', apply);
-  if (isPhone(window.innerWidth, window.innerHeight)) fold(); // the picture first; the panel opens on a tap
   apply();
   return apply;
 }
