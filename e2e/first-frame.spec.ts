@@ -39,43 +39,56 @@ test('the first frame waits for its textures, which load while the program compi
 
 // Resizing the drawing buffer waits for the GPU process; done in the first frame, it waited for the
 // whole pipeline build of the program's warm-up draw (200-400 ms on SwiftShader). The layout is set
-// and the buffer sized before that draw, so no frame resizes it: with a fixed size and with the
-// default layout (editor, panel), where the canvas follows its CSS box.
-for (const query of [`technique=triplanar&t=2&${SMALL}`, 'technique=triplanar&t=2']) {
-  test(`the canvas has its final size before the first draw, no frame resizes it (${query.includes('size') ? 'size=WxH' : 'default layout'})`, async ({ page, consoleErrors }) => {
-    await page.addInitScript(() => {
-      const w = window as unknown as { resizes: { inFrame: boolean; value: number }[] };
-      w.resizes = [];
-      // inside an animation-frame callback (the app's frames) or not (its start-up)
-      let inFrame = false;
-      const raf = window.requestAnimationFrame.bind(window);
-      window.requestAnimationFrame = (cb) =>
-        raf((t) => {
-          inFrame = true;
-          try {
-            cb(t);
-          } finally {
-            inFrame = false;
-          }
-        });
-      for (const prop of ['width', 'height'] as const) {
-        const d = Object.getOwnPropertyDescriptor(HTMLCanvasElement.prototype, prop)!;
-        Object.defineProperty(HTMLCanvasElement.prototype, prop, {
-          ...d,
-          set(this: HTMLCanvasElement, v: number) {
-            if (this.id === 'view') w.resizes.push({ inFrame, value: v });
-            d.set!.call(this, v);
-          },
-        });
-      }
+// and the buffer sized before that draw, so no frame resizes it: with a fixed size, with the panel
+// alone, and with the editor open at a fractional pixel ratio (where a rounded CSS width and the
+// resize observer's would disagree by a pixel).
+const CASES = [
+  { name: 'size=WxH', query: `technique=triplanar&t=2&${SMALL}`, viewport: { width: 800, height: 500 }, scale: 1 },
+  { name: 'default layout, panel', query: 'technique=triplanar&t=2', viewport: { width: 800, height: 500 }, scale: 1 },
+  // 1366x768 at 1.5: the canvas is 956.44 CSS px wide, 1435 device px; its rounded clientWidth gives 1434
+  { name: 'default layout, editor open, pixel ratio 1.5', query: 'technique=triplanar&t=2', viewport: { width: 1366, height: 768 }, scale: 1.5 },
+];
+for (const c of CASES) {
+  test.describe(c.name, () => {
+    test.use({ viewport: c.viewport, deviceScaleFactor: c.scale });
+    test(`the canvas has its final size before the first draw, and no frame resizes it (${c.name})`, async ({ page, consoleErrors }) => {
+      await page.addInitScript(() => {
+        const w = window as unknown as { resizes: { inFrame: boolean; value: number }[] };
+        w.resizes = [];
+        // inside an animation-frame callback (the app's frames) or not (its start-up)
+        let inFrame = false;
+        const raf = window.requestAnimationFrame.bind(window);
+        window.requestAnimationFrame = (cb) =>
+          raf((t) => {
+            inFrame = true;
+            try {
+              cb(t);
+            } finally {
+              inFrame = false;
+            }
+          });
+        for (const prop of ['width', 'height'] as const) {
+          const d = Object.getOwnPropertyDescriptor(HTMLCanvasElement.prototype, prop)!;
+          Object.defineProperty(HTMLCanvasElement.prototype, prop, {
+            ...d,
+            set(this: HTMLCanvasElement, v: number) {
+              if (this.id === 'view') w.resizes.push({ inFrame, value: v });
+              d.set!.call(this, v);
+            },
+          });
+        }
+      });
+      await page.goto(`/?${c.query}`);
+      await page.waitForFunction(() => window.lab !== undefined);
+      await page.evaluate(() => window.lab?.ready);
+      // frames after the first, once the resize observer has reported
+      await page.evaluate(() => new Promise((r) => { let n = 0; const f = () => (++n < 8 ? requestAnimationFrame(f) : setTimeout(r, 300)); requestAnimationFrame(f); }));
+      if (c.name.includes('editor')) await expect(page.locator('#editor')).toBeVisible();
+      const r = await page.evaluate(() => (window as unknown as { resizes: { inFrame: boolean; value: number }[] }).resizes);
+      expect(r.filter((x) => !x.inFrame).length, 'sized before the first frame').toBeGreaterThan(0);
+      expect(r.filter((x) => x.inFrame), 'no frame resized the drawing buffer').toEqual([]);
+      await expectRendered(page);
+      expect(consoleErrors).toEqual([]);
     });
-    await page.goto(`/?${query}`);
-    await page.waitForFunction(() => window.lab !== undefined);
-    await page.evaluate(() => window.lab?.ready);
-    const r = await page.evaluate(() => (window as unknown as { resizes: { inFrame: boolean; value: number }[] }).resizes);
-    expect(r.filter((x) => !x.inFrame).length, 'sized before the first frame').toBeGreaterThan(0);
-    expect(r.filter((x) => x.inFrame), 'no frame resized the drawing buffer').toEqual([]);
-    await expectRendered(page);
-    expect(consoleErrors).toEqual([]);
   });
 }

@@ -78,7 +78,7 @@ describe('Chromium attempt in the GPU section', () => {
     expect(md).toContain('whole ticks');
     expect(md).toContain('- first visit of tiling-hex (`lab.set`, then a readPixels), gui=0: **120.00 ms**, 125.00 ms sampled. Inclusive: `readPixels :0` 100.00, `setTechnique index.js:8038` 15.00. Self: `readPixels :0` 100.00.');
     expect(md).toContain('- an edit of triplanar.glsl (`lab.edit`, then a readPixels), gui=0: **118.00 ms**');
-    expect(renderChromium([ok], [], { value: { firstFrameMs: { error: 'Broken pipe' }, frameStats: { error: 'Broken pipe' }, profiles: { error: 'no answer in 60 s' } } }, '', harness).join('\n')).toMatch(/first complete frame: not measured \(Broken pipe\)[\s\S]*app JS per frame: not measured[\s\S]*- not profiled \(`no answer in 60 s`\)/);
+    expect(renderChromium([ok], [], { value: { firstFrameMs: { error: 'Broken pipe' }, frameStats: { error: 'Broken pipe' }, profiles: { error: 'no answer in 60 s' } } }, '', harness).join('\n')).toMatch(/first complete frame: not measured \(Broken pipe\)[\s\S]*app JS per frame: not measured[\s\S]*CPU profiles of the page: not taken \(`no answer in 60 s`\)/);
     expect(md).not.toContain('(root)');
     expect(md).toMatch(/lab\.edit.*median 32\.00 ms \(n=2, all swapped: true\)/);
     expect(md).toMatch(/app JS per frame outside the draw: median 0\.200 ms, p95 0\.400 ms over 100 frames/);

@@ -70,9 +70,12 @@ describe('attempts at a GPU machine', () => {
     expect(renderAttempts([], { chromium: false, bandwidth: false })).toEqual([]);
   });
   it('with a run on record lists the runs, counts the refusals and names only what did not run', () => {
-    const ok = [...tries, '2026-12-21 18:40:18 session 13 try 1: ran on an NVIDIA H100 80GB HBM3, wall 61 s'];
+    // a refusal whose line goes on to say that a later call ran is still a refusal
+    const later = "19:00 try 4: 'no device machine could be started right now'; the call after it ran on an NVIDIA H200";
+    const ok = [...tries, later, '2026-12-21 18:40:18 session 13 try 1: ran on an NVIDIA H100 80GB HBM3, wall 61 s'];
     const md = renderAttempts(ok, { chromium: false, bandwidth: true }).join('\n');
-    expect(md).toContain('the other 2 tries were refused');
+    expect(md).toContain('The figures above come from these runs (each line says what it measured); the other 3 tries were refused');
+    expect(md).not.toContain('- 19:00 try 4');
     expect(md).toContain('- 2026-12-21 18:40:18 session 13 try 1: ran on an NVIDIA H100 80GB HBM3');
     expect(md).not.toContain('No device machine could be started');
     expect(md).toContain('Prepared but **not run**: the headless-Chromium attempt.');
@@ -114,6 +117,8 @@ describe('claim 8 with the cues of the repetition table', () => {
     expect(c.cheapest).toBe('tiling-hex blend=linear');
     expect(c.cheaperOutside).toEqual(['tiling-virtual']);
     expect(cheapestBreaker(sizes, [])).toBeNull();
+    // a size where none of them was timed: no ranking "at every size" from the other alone
+    expect(cheapestBreaker([sizes[0], { width: 3840, height: 2160, rows: {} }], ['tiling-hex blend=linear'])).toBeNull();
   });
   it('names no cheapest when the order differs between sizes', () => {
     const mixed = [sizes[0], { ...sizes[1]!, rows: { ...sizes[1]!.rows, 'tiling-offset': { medianMs: 20 } } }];

@@ -177,7 +177,7 @@ COMPILE = """(async()=>{await window.lab.ready;
 const gl=document.getElementById('view').getContext('webgl2');const px=new Uint8Array(4);
 const vs='#version 300 es\\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}';
 // a never-seen program: a constant the compiled code keeps, so no program or pipeline cache answers
-const nonce=s=>s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');
+const nonce=s=>{const o=s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');if(o===s)throw new Error('the source does not end in a closing brace: the bare program could not be made unique');return o;};
 const raw=(src,w,h)=>{const c=document.createElement('canvas');c.width=w;c.height=h;const g=c.getContext('webgl2');const t0=performance.now();
  const mk=(ty,s)=>{const sh=g.createShader(ty);g.shaderSource(sh,s);g.compileShader(sh);return sh;};const p=g.createProgram();
  g.attachShader(p,mk(g.VERTEX_SHADER,vs));g.attachShader(p,mk(g.FRAGMENT_SHADER,nonce(src)));g.linkProgram(p);g.useProgram(p);
@@ -211,7 +211,7 @@ await window.lab.revert(f);return {edits:out,errors:window.lab.errors().length};
 COMPILE_PATHS = """(async()=>{await window.lab.ready;
 const vs='#version 300 es\\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}';
 // a never-seen program: a constant the compiled code keeps, so no program or pipeline cache answers
-const nonce=s=>s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');
+const nonce=s=>{const o=s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');if(o===s)throw new Error('the source does not end in a closing brace: the bare program could not be made unique');return o;};
 const raf=()=>new Promise(r=>requestAnimationFrame(r));
 const mc=new MessageChannel();let wake=null;mc.port1.onmessage=()=>{const w=wake;wake=null;w&&w();};
 const spin=()=>new Promise(r=>{wake=r;mc.port2.postMessage(0);});
@@ -290,7 +290,7 @@ def responsiveness(c, tag):
     """The bench figures that need no dev server, on a 480x270 canvas as bench.mjs uses. Each step
     stands alone: one that fails (or a browser that dies) leaves its error and keeps the others."""
     q = '?technique=triplanar&size=480x270&gui=0'
-    out = {'size': '480x270'}
+    out = {'size': '480x270', 'opened': 'triplanar'}
 
     def step(name, fn):
         try:

@@ -74,7 +74,7 @@ function responsiveness(bench) {
     const frames = comp.some((c) => Number.isFinite(c.frames));
     out.push('', `| technique | switch → frame, first visit (ms) | second visit (ms) | bare compile+link+draw (ms) | first switch / bare |${frames ? ' animation frames, first visit |' : ''}`, `| --- | --- | --- | --- | --- |${frames ? ' --- |' : ''}`);
     // the page opens on the first technique: its "first visit" compiles nothing
-    const opened = comp[0]?.technique;
+    const opened = v.opened ?? comp[0]?.technique;
     for (const [t, cs] of Object.entries(by)) {
       const raw = median(cs.map((c) => c.rawMs).filter((x) => x >= 0));
       out.push(`| ${t}${t === opened ? '*' : ''} | ${ms(cs[0]?.switchMs)} | ${ms(cs[1]?.switchMs)} | ${ms(raw)} | ${ratio(cs[0]?.switchMs, raw)} |${frames ? ` ${cs[0]?.frames ?? '—'} |` : ''}`);
@@ -97,6 +97,7 @@ const WRAPPER = /^\((root|program|idle|anonymous)\) :[01]$/;
 /** The page's main thread during a first visit and an edit, from the unminified build's CPU profiles. */
 export function cpuProfiles(p) {
   if (!p || typeof p !== 'object' || Object.keys(p).length === 0) return [];
+  if (typeof p.error === 'string') return [`CPU profiles of the page: not taken (\`${cell(p.error, 200)}\`).`, ''];
   const out = ['CPU profiles of the page (the same lab built without minifying, sampled every 100 µs; ms of main-thread time per function, inclusive / self; a WebGL call that waits for the GPU process counts as its own). Both programs had been compiled earlier in the run (the switch table, the first edit), so the driver\'s cache answers: what is left is the lab\'s own time around a compile:', ''];
   const list = (rows, n) => (rows ?? []).filter(([k]) => !WRAPPER.test(k)).slice(0, n).map(([k, v]) => `\`${cell(k, 80)}\` ${ms(v)}`).join(', ');
   for (const [key, what] of Object.entries(PROFILED)) {
@@ -105,7 +106,6 @@ export function cpuProfiles(p) {
     const t = typeof r.ms === 'number' ? r.ms : r.ms?.edits?.[0]?.ms;
     out.push(`- ${what}: **${ms(t)} ms**, ${ms(r.sampledMs)} ms sampled. Inclusive: ${list(r.inclusive, 8)}. Self: ${list(r.self, 6)}.`);
   }
-  if (typeof p.error === 'string') out.push(`- not profiled (\`${cell(p.error, 200)}\`)`);
   out.push('');
   return out;
 }

@@ -174,12 +174,13 @@ export function renderGpuSection(s, chromium = []) {
  */
 export function renderAttempts(tries, ran) {
   if (!tries || tries.length === 0) return [];
-  const runs = tries.filter((t) => /\bran on\b/.test(t));
+  // a try that got a machine says so as its answer ("…): ran on …"); a refusal quotes the tool's answer
+  const runs = tries.filter((t) => /^[^']*: ran on /.test(t));
   const missing = [!ran.chromium && 'the headless-Chromium attempt', !ran.bandwidth && 'the bandwidth sweep (claim 3 under memory pressure)'].filter(Boolean);
   const line = (t) => `- ${t.replace(/\|/g, '/')}`;
   const out = ['### Attempts at a GPU machine', ''];
   if (runs.length > 0) {
-    out.push(`The figures above come from the last of these runs; the other ${tries.length - runs.length} tries were refused (the device tool's answers, verbatim, are in \`docs/gpu-run/device-tries.txt\`).`, '');
+    out.push(`The figures above come from these runs (each line says what it measured); the other ${tries.length - runs.length} tries were refused (the device tool's answers, verbatim, are in \`docs/gpu-run/device-tries.txt\`).`, '');
     out.push(...runs.map(line), '');
     if (missing.length) out.push(`Prepared but **not run**: ${missing.join(' and ')}.`, '');
     return out;
@@ -204,6 +205,7 @@ export function cheapestBreaker(sizes, breakers) {
     const timed = breakers.map((b) => [b, s.rows[gpuName(b)]?.medianMs]).filter(([, v]) => Number.isFinite(v)).sort((a, b) => a[1] - b[1]);
     return { size: `${s.width}x${s.height}`, timed };
   });
+  if (per.length === 0 || per.some((p) => p.timed.length === 0)) return null; // a size without them: no ranking
   const text = per.map((p) => `${p.size}: ${p.timed.map(([b, v]) => `${b.replace('tiling-', '')} ${v.toFixed(3)} ms`).join(' < ')}`).join('; ');
   const first = [...new Set(per.map((p) => p.timed[0]?.[0]).filter(Boolean))];
   const cheapest = first.length === 1 ? first[0] : null;
@@ -259,7 +261,7 @@ export function annotateRepetition(report, summary) {
   const size = summary.sizes?.find((s) => s.width === 1920) ?? summary.sizes?.[0];
   const repeat = size?.rows['tiling-repeat']?.medianMs;
   if (!size || !Number.isFinite(repeat)) return report;
-  const gpu = summary.renderer.replace(/\/.*$/, '');
+  const gpu = String(summary.renderer ?? 'GPU').replace(/\/.*$/, '');
   const column = `× repeat (GPU: ${gpu}, ${size.width}×${size.height}, orbit view, stones)`;
   const gpuName = (label) => label.replace(/ blend=linear$/, '').replace(/ blend=/, '+blend=');
   const lines = report.split('\n');

@@ -145,7 +145,7 @@ export class App {
     this.pacer = new FramePacer(() => this.gpuClock.frameFence() ?? createFence(gl));
     // the canvas's CSS size as layout leaves it: read in a frame, clientWidth would force a layout
     // of the whole page whenever anything changed (a status line, a typed character): ~1 ms here.
-    // Until the observer first reports (after the first layout), frames read clientWidth.
+    // Until the observer first reports (after the first layout), frames read the bounding box.
     if (typeof ResizeObserver !== 'undefined') {
       new ResizeObserver((entries) => {
         const r = entries.at(-1)?.contentRect;
@@ -495,8 +495,11 @@ export class App {
       // the frame budget's scale does not touch the drawing buffer (a resize stalls the GPU
       // process): scene() draws the frame smaller and the compositor scales it up
       const s = (typeof this.params.res === 'number' ? this.params.res : 1) * (window.devicePixelRatio || 1);
-      w = Math.max(1, Math.round((this.box?.width ?? c.clientWidth) * s));
-      h = Math.max(1, Math.round((this.box?.height ?? c.clientHeight) * s));
+      // until the observer reports: the same fractional CSS box it will report (clientWidth is
+      // rounded, and at a fractional pixel ratio a later frame would resize to the observer's size)
+      const box = this.box ?? c.getBoundingClientRect();
+      w = Math.max(1, Math.round(box.width * s));
+      h = Math.max(1, Math.round(box.height * s));
     }
     if (c.width !== w || c.height !== h) {
       c.width = w;
