@@ -1,7 +1,7 @@
 // The repetition section's markdown: targets judged from the rows, and the lines that explain the
 // missed ones from the page's own extra measurements (absent from older data).
 import { describe, expect, it } from 'vitest';
-import { repetitionSection } from '../src/report/markdown-repetition';
+import { breakingAllCues, repetitionSection } from '../src/report/markdown-repetition';
 import type { RepetitionData, RepetitionRow } from '../src/report/repetition-types';
 
 const row = (technique: string, blend: string | undefined, o: Partial<RepetitionRow>): RepetitionRow => ({
@@ -40,3 +40,20 @@ describe('repetition section', () => {
     expect(md).toContain("without the gain (0.5: the weights as Mikkelsen's w^k times luminance alone) bricks 0.924 (W1 1.69); with gain 0.8 it is bricks 0.954");
   });
 });
+
+describe('the methods that break every cue on every texture', () => {
+  it('keeps a method only where it breaks all three on each texture, labelled as the table labels it', () => {
+    const stones = (r: RepetitionRow): RepetitionRow => ({ ...r, texture: 'stones' });
+    const both: RepetitionData = {
+      lagPx: 60,
+      rows: [
+        ...data.rows,
+        ...data.rows.map(stones).map((r) => (r.technique === 'tiling-hex' && r.blend === 'variance' ? { ...r, phase: 0.9 } : r)),
+      ],
+    };
+    expect(breakingAllCues(data)).toEqual(['tiling-hex blend=linear', 'tiling-hex blend=variance', 'tiling-histogram']);
+    // hex with the variance blend keeps the phase cue on stones: out
+    expect(breakingAllCues(both)).toEqual(['tiling-hex blend=linear', 'tiling-histogram']);
+  });
+});
+

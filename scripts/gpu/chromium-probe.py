@@ -170,24 +170,34 @@ return {renderer:window.lab.renderer(),m};})()"""
 
 FIRST_FRAME = "window.lab?window.lab.ready.then(()=>performance.now()):Promise.reject(new Error('no lab yet'))"
 
+# A bare compile+link+draw of an assembled source in a fresh context, for both expressions below:
+# `sync` in place; `raf` / `spin` with KHR_parallel_shader_compile, its COMPLETION_STATUS polled once
+# per animation frame (as the app does) or from a message-channel loop. The program is never-seen: a
+# constant the compiled code keeps defeats the program caches of the browser, ANGLE and the driver.
+BARE = """const vs='#version 300 es\\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}';
+const nonce=s=>{const o=s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');if(o===s)throw new Error('the source does not end in a closing brace: the bare program could not be made unique');return o;};
+const raf=()=>new Promise(r=>requestAnimationFrame(r));
+const mc=new MessageChannel();let wake=null;mc.port1.onmessage=()=>{const w=wake;wake=null;w&&w();};
+const spin=()=>new Promise(r=>{wake=r;mc.port2.postMessage(0);});
+const bare=async(src,mode,w,h)=>{const c=document.createElement('canvas');c.width=w;c.height=h;const g=c.getContext('webgl2');
+ const ext=g.getExtension('KHR_parallel_shader_compile');const t0=performance.now();
+ const mk=(ty,s)=>{const sh=g.createShader(ty);g.shaderSource(sh,s);g.compileShader(sh);return sh;};const p=g.createProgram();
+ g.attachShader(p,mk(g.VERTEX_SHADER,vs));g.attachShader(p,mk(g.FRAGMENT_SHADER,nonce(src)));g.linkProgram(p);
+ let polls=0;if(mode!=='sync'&&ext){while(!g.getProgramParameter(p,0x91B1)){polls++;await (mode==='raf'?raf():spin());}}
+ const linked=performance.now()-t0;
+ g.useProgram(p);g.uniform3f(g.getUniformLocation(p,'iResolution'),w,h,1);g.bindVertexArray(g.createVertexArray());g.drawArrays(g.TRIANGLES,0,3);
+ g.readPixels(0,0,1,1,g.RGBA,g.UNSIGNED_BYTE,new Uint8Array(4));const ms=performance.now()-t0;const ok=g.getProgramParameter(p,g.LINK_STATUS);
+ g.getExtension('WEBGL_lose_context')?.loseContext();return {mode,ms:ok?ms:-1,linkedMs:linked,polls,parallel:Boolean(ext)};};
+"""
+
 # Per technique: the app's switch (compile, link, first frame drawn, a 1-pixel readPixels waits for
-# it) beside a bare compile+link+draw of the same assembled source in a fresh context (a random
-# constant in the code defeats the program caches of the browser, ANGLE and the driver).
+# it; the animation frames it spanned) beside a bare compile+link+draw of the same source.
 COMPILE = """(async()=>{await window.lab.ready;
 const gl=document.getElementById('view').getContext('webgl2');const px=new Uint8Array(4);
-const vs='#version 300 es\\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}';
-// a never-seen program: a constant the compiled code keeps, so no program or pipeline cache answers
-const nonce=s=>{const o=s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');if(o===s)throw new Error('the source does not end in a closing brace: the bare program could not be made unique');return o;};
-const raw=(src,w,h)=>{const c=document.createElement('canvas');c.width=w;c.height=h;const g=c.getContext('webgl2');const t0=performance.now();
- const mk=(ty,s)=>{const sh=g.createShader(ty);g.shaderSource(sh,s);g.compileShader(sh);return sh;};const p=g.createProgram();
- g.attachShader(p,mk(g.VERTEX_SHADER,vs));g.attachShader(p,mk(g.FRAGMENT_SHADER,nonce(src)));g.linkProgram(p);g.useProgram(p);
- g.uniform3f(g.getUniformLocation(p,'iResolution'),w,h,1);g.bindVertexArray(g.createVertexArray());g.drawArrays(g.TRIANGLES,0,3);
- g.readPixels(0,0,1,1,g.RGBA,g.UNSIGNED_BYTE,new Uint8Array(4));const ms=performance.now()-t0;const ok=g.getProgramParameter(p,g.LINK_STATUS);
- g.getExtension('WEBGL_lose_context')?.loseContext();return ok?ms:-1;};
-const ts=window.lab.techniques().filter(t=>!t.slug.startsWith('user-')).map(t=>t.slug);const rows=[];
+""" + BARE + """const ts=window.lab.techniques().filter(t=>!t.slug.startsWith('user-')).map(t=>t.slug);const rows=[];
 for(const s of ts.concat(ts)){let frames=0,on=true;const count=()=>{if(on){frames++;requestAnimationFrame(count);}};requestAnimationFrame(count);
  const t0=performance.now();await window.lab.set({technique:s});gl.readPixels(0,0,1,1,gl.RGBA,gl.UNSIGNED_BYTE,px);
- const sw=performance.now()-t0;on=false;const src=window.lab.source();rows.push({technique:s,switchMs:sw,frames,rawMs:raw(src,%d,%d),errors:window.lab.errors().length});}
+ const sw=performance.now()-t0;on=false;const src=window.lab.source();rows.push({technique:s,switchMs:sw,frames,rawMs:(await bare(src,'sync',%d,%d)).ms,errors:window.lab.errors().length});}
 return rows;})()"""
 
 # Editing the running technique's file in the page (the editor's path, no dev server): edit ->
@@ -203,31 +213,13 @@ const out=[];for(let i=0;i<%d;i++){const v0=window.lab.programVersion();const t0
  gl.readPixels(0,0,1,1,gl.RGBA,gl.UNSIGNED_BYTE,px);out.push({ms:performance.now()-t0,swapped:window.lab.programVersion()>v0});}
 await window.lab.revert(f);return {edits:out,errors:window.lab.errors().length};})()"""
 
-# Why a switch costs more than a bare compile: the same assembled source (the running technique's)
-# compiled in a fresh context three ways, interleaved: in place (compile, link, draw, readPixels),
-# and with KHR_parallel_shader_compile, its COMPLETION_STATUS polled once per animation frame (as
-# the app does) or from a message-channel loop (as soon as the page is free), then drawn. Beside
-# them the animation-frame interval.
+# Why a switch costs what it costs: the running technique's source through the three bare paths,
+# interleaved, and the animation-frame interval.
 COMPILE_PATHS = """(async()=>{await window.lab.ready;
-const vs='#version 300 es\\nvoid main(){vec2 p=vec2(float((gl_VertexID<<1)&2),float(gl_VertexID&2));gl_Position=vec4(p*2.0-1.0,0.0,1.0);}';
-// a never-seen program: a constant the compiled code keeps, so no program or pipeline cache answers
-const nonce=s=>{const o=s.replace(/\\}\\s*$/,'    if (gl_FragCoord.x < -'+(1+Math.random()*1e6).toFixed(3)+') shadertoy_out_color.r = 0.5;\\n}\\n');if(o===s)throw new Error('the source does not end in a closing brace: the bare program could not be made unique');return o;};
-const raf=()=>new Promise(r=>requestAnimationFrame(r));
-const mc=new MessageChannel();let wake=null;mc.port1.onmessage=()=>{const w=wake;wake=null;w&&w();};
-const spin=()=>new Promise(r=>{wake=r;mc.port2.postMessage(0);});
-const one=async(src,mode,w,h)=>{const c=document.createElement('canvas');c.width=w;c.height=h;const g=c.getContext('webgl2');
- const ext=g.getExtension('KHR_parallel_shader_compile');const t0=performance.now();
- const mk=(ty,s)=>{const sh=g.createShader(ty);g.shaderSource(sh,s);g.compileShader(sh);return sh;};const p=g.createProgram();
- g.attachShader(p,mk(g.VERTEX_SHADER,vs));g.attachShader(p,mk(g.FRAGMENT_SHADER,nonce(src)));g.linkProgram(p);
- let polls=0;if(mode!=='sync'&&ext){while(!g.getProgramParameter(p,0x91B1)){polls++;await (mode==='raf'?raf():spin());}}
- const linked=performance.now()-t0;
- g.useProgram(p);g.uniform3f(g.getUniformLocation(p,'iResolution'),w,h,1);g.bindVertexArray(g.createVertexArray());g.drawArrays(g.TRIANGLES,0,3);
- g.readPixels(0,0,1,1,g.RGBA,g.UNSIGNED_BYTE,new Uint8Array(4));const ms=performance.now()-t0;const ok=g.getProgramParameter(p,g.LINK_STATUS);
- g.getExtension('WEBGL_lose_context')?.loseContext();return {mode,ms:ok?ms:-1,linkedMs:linked,polls,parallel:Boolean(ext)};};
-const iv=[];let last=await raf();for(let i=0;i<30;i++){const t=await raf();iv.push(t-last);last=t;}
+""" + BARE + """const iv=[];let last=await raf();for(let i=0;i<30;i++){const t=await raf();iv.push(t-last);last=t;}
 const rows=[];
 for(const tech of %s){await window.lab.set({technique:tech});const src=window.lab.source();
- for(let r=0;r<%d;r++)for(const mode of ['sync','raf','spin'])rows.push({technique:tech,...await one(src,mode,%d,%d)});}
+ for(let r=0;r<%d;r++)for(const mode of ['sync','raf','spin'])rows.push({technique:tech,...await bare(src,mode,%d,%d)});}
 return {rafIntervalMs:iv,rows};})()"""
 
 # One first visit of a technique (compile, link, first frame, a readPixels waits for it), for a profile.

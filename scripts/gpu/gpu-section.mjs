@@ -3,6 +3,7 @@
 import { median } from '../stats.mjs';
 import { renderBandwidth } from './bandwidth-section.mjs';
 import { reachedGpu } from './chromium-section.mjs';
+import { REPETITION_METHODS, harnessName } from './variants.mjs';
 
 export { renderChromium } from './chromium-section.mjs';
 
@@ -64,9 +65,8 @@ export function gpuClaims(sizes) {
         ? 'contradicted on this GPU: biplanar is slower at every size'
         : `not distinguishable on this GPU (within ±${SAME * 100}% or mixed)`,
   };
-  const methods = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual', 'tiling-hex', 'tiling-histogram'];
   const c8 = sizes.map((s) => {
-    const t = methods.map((m) => [m, s.rows[m]?.medianMs]).filter(([, v]) => v !== undefined);
+    const t = REPETITION_METHODS.map((m) => [m, s.rows[m]?.medianMs]).filter(([, v]) => v !== undefined);
     t.sort((a, b) => a[1] - b[1]);
     return { size: `${s.width}x${s.height}`, order: t };
   });
@@ -195,14 +195,13 @@ export function renderAttempts(tries, ran) {
  * Claim 8 with quality from the report's repetition table: the cheapest on the GPU of the methods
  * (and blends) that break all three tiling cues on every texture there. `breakers`: their labels as
  * the table names them ("tiling-offset blend=variance"; a technique without a blend by its slug),
- * from the report's own rule (src/report/markdown-repetition.ts brokenBy). The GPU harness names a
- * blend other than the default as slug+blend=… (scripts/gpu/variants.mjs).
+ * from the report's own rule (src/report/markdown-repetition.ts breakingAllCues); harnessName maps
+ * them to the harness's entries (scripts/gpu/variants.mjs).
  */
 export function cheapestBreaker(sizes, breakers) {
   if (!breakers || breakers.length === 0) return null;
-  const gpuName = (label) => label.replace(/ blend=linear$/, '').replace(/ blend=/, '+blend=');
   const per = sizes.map((s) => {
-    const timed = breakers.map((b) => [b, s.rows[gpuName(b)]?.medianMs]).filter(([, v]) => Number.isFinite(v)).sort((a, b) => a[1] - b[1]);
+    const timed = breakers.map((b) => [b, s.rows[harnessName(b)]?.medianMs]).filter(([, v]) => Number.isFinite(v)).sort((a, b) => a[1] - b[1]);
     return { size: `${s.width}x${s.height}`, timed };
   });
   if (per.length === 0 || per.some((p) => p.timed.length === 0)) return null; // a size without them: no ranking
@@ -210,8 +209,8 @@ export function cheapestBreaker(sizes, breakers) {
   const first = [...new Set(per.map((p) => p.timed[0]?.[0]).filter(Boolean))];
   const cheapest = first.length === 1 ? first[0] : null;
   // the repetition breakers at their defaults that are cheaper at every size but not in the list
-  const others = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual', 'tiling-hex', 'tiling-histogram'].filter((m) => !breakers.some((b) => gpuName(b) === m));
-  const cheaperOutside = cheapest ? others.filter((m) => sizes.every((s) => s.rows[m]?.medianMs < s.rows[gpuName(cheapest)]?.medianMs)) : [];
+  const others = REPETITION_METHODS.filter((m) => !breakers.some((b) => harnessName(b) === m));
+  const cheaperOutside = cheapest ? others.filter((m) => sizes.every((s) => s.rows[m]?.medianMs < s.rows[harnessName(cheapest)]?.medianMs)) : [];
   return { text, cheapest, cheaperOutside };
 }
 
@@ -263,7 +262,6 @@ export function annotateRepetition(report, summary) {
   if (!size || !Number.isFinite(repeat)) return report;
   const gpu = String(summary.renderer ?? 'GPU').replace(/\/.*$/, '');
   const column = `× repeat (GPU: ${gpu}, ${size.width}×${size.height}, orbit view, stones)`;
-  const gpuName = (label) => label.replace(/ blend=linear$/, '').replace(/ blend=/, '+blend=');
   const lines = report.split('\n');
   const at = lines.findIndex((l) => l.startsWith(REPETITION_HEAD));
   if (at < 0) return report;
@@ -278,7 +276,7 @@ export function annotateRepetition(report, summary) {
   lines[at + 1] = put(lines[at + 1], '---');
   for (let i = at + 2; i < lines.length && lines[i].startsWith('| '); i++) {
     const [texture, method] = lines[i].split(' | ').map((c) => c.replace(/^\| /, ''));
-    const ms = size.rows[gpuName(method)]?.medianMs;
+    const ms = size.rows[harnessName(method)]?.medianMs;
     lines[i] = put(lines[i], texture === 'stones' && Number.isFinite(ms) ? (ms / repeat).toFixed(2) : '—');
   }
   return lines.join('\n');

@@ -130,10 +130,8 @@ async function allCueBreakers() {
   const data = JSON.parse(readFileSync('docs/repetition.json', 'utf8'));
   const server = await createServer({ server: { middlewareMode: true }, appType: 'custom', logLevel: 'error' });
   try {
-    const { brokenBy } = await server.ssrLoadModule('/src/report/markdown-repetition.ts');
-    const label = (r) => `${r.technique}${r.blend ? ` blend=${r.blend}` : ''}`;
-    const labels = [...new Set(data.rows.filter((r) => r.technique !== 'tiling-repeat').map(label))];
-    return labels.filter((l) => data.rows.filter((r) => label(r) === l).every((r) => brokenBy(data, r).length === 3));
+    const { breakingAllCues } = await server.ssrLoadModule('/src/report/markdown-repetition.ts');
+    return breakingAllCues(data);
   } finally {
     await server.close();
   }

@@ -11,3 +11,14 @@ export function variants(slugs) {
   for (const d of ['hardware', 'quad', 'analytic', 'cone']) add('ray-differentials', { left: 'same', derivatives: d });
   return out;
 }
+
+/** The repetition breakers, each timed at its defaults (the plain repeat is their baseline). */
+export const REPETITION_METHODS = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual', 'tiling-hex', 'tiling-histogram'];
+
+/**
+ * The harness entry of a method as the report's repetition table labels it ("tiling-hex
+ * blend=variance" -> "tiling-hex+blend=variance"; the default blend, linear, is the bare slug).
+ */
+export function harnessName(label) {
+  return label.replace(/ blend=linear$/, '').replace(/ blend=/, '+blend=');
+}

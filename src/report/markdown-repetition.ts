@@ -31,6 +31,12 @@ export function brokenBy(d: RepetitionData, r: RepetitionRow): string[] {
   return out;
 }
 
+/** The methods (and blends), labelled as the table labels them, that break all three cues on every texture. */
+export function breakingAllCues(d: RepetitionData): string[] {
+  const labels = [...new Set(d.rows.filter((r) => r.technique !== 'tiling-repeat').map(label))];
+  return labels.filter((l) => d.rows.filter((r) => label(r) === l).every((r) => brokenBy(d, r).length === 3));
+}
+
 function targets(d: RepetitionData): string[] {
   const lines: string[] = [];
   const T = REPETITION_TARGETS;
