@@ -102,3 +102,50 @@ test('lab.compileInfo says whether edits compile in the background (SwiftShader:
   expect(info?.note).toMatch(hasExt ? /in the background/ : /no KHR_parallel_shader_compile/);
   expect(consoleErrors).toEqual([]);
 });
+
+test('a saved shader shows its first frame whole, not in strips; the idle frames after it come in strips', async ({ page, consoleErrors }) => {
+  test.setTimeout(180_000);
+  await openLab(page, 'technique=triplanar&gui=0');
+  // what a save in the dev server does: the whole source map, with the saved file's new text, as a
+  // "lab:shaders" event (no lab call waits for its frame, so the frame budget applies)
+  // a string, so no transpiler rewrites the dynamic import; Vite serves the module
+  await page.evaluate("import('/src/shaders/sources.ts').then((m) => { window.__shipped = m.shippedSources; })");
+  const save = (text: string | null) =>
+    page.evaluate(
+      ([path, text]) => {
+        const next = new Map((window as unknown as { __shipped: ReadonlyMap<string, string> }).__shipped);
+        if (text !== null) next.set(path as string, text);
+        window.dispatchEvent(new CustomEvent('lab:shaders', { detail: next }));
+      },
+      [FILE, text] as const,
+    );
+  // per program version, the strips of its first whole frame (frameStats().strips as it is shown)
+  await page.evaluate(() => {
+    const w = window as unknown as { __firstStrips: [number, number][] };
+    w.__firstStrips = [];
+    let last = window.lab?.frameStats().shownVersion ?? -1;
+    const tick = (): void => {
+      const s = window.lab?.frameStats();
+      if (s && s.shownVersion !== last) {
+        last = s.shownVersion;
+        w.__firstStrips.push([s.shownVersion, s.strips]);
+      }
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const firstStrips = () => page.evaluate(() => (window as unknown as { __firstStrips: [number, number][] }).__firstStrips);
+  await save(heavy());
+  // the heavy program idles in strips: the frame cost it learned says so
+  await expect.poll(() => page.evaluate(() => window.lab?.frameStats().strips ?? 1), { timeout: 60_000 }).toBeGreaterThan(1);
+  const v = await page.evaluate(() => window.lab?.programVersion() ?? -1);
+  // saved again, as heavy: its first frame is drawn whole, the ones after it in strips again
+  await save(heavy().replace('fragColor = ', 'fragColor = 0.99 * '));
+  await expect.poll(async () => (await firstStrips()).some(([version]) => version > v), { timeout: 60_000 }).toBe(true);
+  const first = (await firstStrips()).find(([version]) => version > v);
+  expect(first?.[1], `the first frame of version ${first?.[0]}`).toBe(1);
+  await expect.poll(() => page.evaluate(() => window.lab?.frameStats().strips ?? 1), { timeout: 60_000 }).toBeGreaterThan(1);
+  expect(await page.evaluate(() => window.lab?.errors())).toEqual([]);
+  await save(null);
+  expect(consoleErrors).toEqual([]);
+});

@@ -50,6 +50,7 @@ function timerGl() {
   const available = new Set<object>();
   const made: object[] = [];
   const calls: string[] = [];
+  const state = { disjoint: false };
   const ext = { TIME_ELAPSED_EXT: 1, GPU_DISJOINT_EXT: 2 };
   const gl = {
     QUERY_RESULT_AVAILABLE: 3,
@@ -65,13 +66,18 @@ function timerGl() {
     endQuery: () => calls.push('end'),
     deleteQuery: () => calls.push('delete'),
     flush: () => calls.push('flush'),
-    getParameter: () => false,
+    getParameter: (p: number) => {
+      calls.push(`param ${p}`);
+      const d = state.disjoint;
+      state.disjoint = false; // reading GPU_DISJOINT_EXT clears it
+      return d;
+    },
     getQueryParameter: (q: object, p: number) => (p === 3 ? available.has(q) : 5e6),
     fenceSync: () => calls.push('fenceSync'),
   };
   /** The GPU finishes the i-th query's frame. */
   const finish = (i: number): void => void available.add(made[i] ?? {});
-  return { gl: gl as unknown as ConstructorParameters<typeof FrameGpuClock>[0], finish, calls };
+  return { gl: gl as unknown as ConstructorParameters<typeof FrameGpuClock>[0], finish, calls, made, state };
 }
 
 describe('FrameGpuClock as the frame fence', () => {
@@ -107,5 +113,32 @@ describe('FrameGpuClock as the frame fence', () => {
     const clock = new FrameGpuClock(gl);
     clock.end(1);
     expect(clock.frameFence()).toBeUndefined();
+  });
+  it('reuses the queries it has read: one query object for frame after frame, none deleted', () => {
+    const { gl, finish, calls, made } = timerGl();
+    const clock = new FrameGpuClock(gl);
+    for (let f = 0; f < 3; f++) {
+      clock.begin();
+      clock.end(f);
+      finish(0);
+      expect(clock.poll()).toEqual([{ tag: f, ms: 5 }]);
+    }
+    expect(made).toHaveLength(1);
+    expect(calls).not.toContain('delete');
+  });
+  it('reads the disjoint flag only once a result has come back, so a disjoint period during a frame drops that frame', () => {
+    const { gl, finish, calls, state } = timerGl();
+    const clock = new FrameGpuClock(gl);
+    clock.begin();
+    clock.end(7);
+    state.disjoint = true; // the GPU's clock jumped while the frame was in flight
+    expect(clock.poll()).toEqual([]);
+    expect(calls.filter((c) => c.startsWith('param')), 'a frame still in flight costs no disjoint read').toEqual([]);
+    finish(0);
+    expect(clock.poll(), 'the frame timed across the jump is dropped').toEqual([]);
+    clock.begin();
+    clock.end(8);
+    finish(0);
+    expect(clock.poll()).toEqual([{ tag: 8, ms: 5 }]);
   });
 });

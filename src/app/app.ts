@@ -48,8 +48,8 @@ const FIRST_FRAME_TEXTURE_WAIT_MS = 3000;
 
 /**
  * While nobody interacts, a frame in strips takes strips of about this many ms (or the budget, if
- * larger): no input is waiting on them, and fewer, larger strips finish a whole frame sooner (a hot
- * reload's first frame, an animation at full resolution). An input that comes waits for at most one.
+ * larger): no input is waiting on them, and fewer, larger strips finish a whole frame sooner (an
+ * animation at full resolution). An input that comes waits for at most one.
  */
 const IDLE_STRIP_MS = 33;
 
@@ -317,10 +317,14 @@ export class App {
   /**
    * Frames that cost more than 1.5 budgets at the size they render at (below full resolution too,
    * once the budget's smallest scale is not enough) are drawn in strips of about one budget, so an
-   * input waits for one strip, not a frame. Never for a caller waiting for a frame or anything exact.
+   * input waits for one strip, not a frame. Never for a caller waiting for a frame or anything exact,
+   * nor for a program's first whole frame (a hot reload, an edit, a switch): its strips would each
+   * wait for the next animation frame after the one before, and the user is waiting to see it (a
+   * reload's first frame came ~1.3x the raw compile+link+draw in strips, ~1.05x whole:
+   * BENCH_ONLY=hot npm run bench).
    */
   private stripCount(width: number, height: number): number {
-    if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0) return 1;
+    if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0 || this.shownVersion !== this.programs.version) return 1;
     const budget = this.budget.budgetMs;
     if (budget <= 0) return 1;
     const per = this.budget.interacting(performance.now()) ? budget : Math.max(budget, IDLE_STRIP_MS);

@@ -18,6 +18,8 @@ export class FrameGpuClock {
   /** Results read from the GPU that poll() has not handed out yet. */
   private readonly arrived: { tag: number; ms: number }[] = [];
   private open: WebGLQuery | undefined;
+  /** Queries read and free for another frame (a frame costs no GL object of its own). */
+  private readonly pool: WebGLQuery[] = [];
   /** The query of the frame ended last, until frameFence() takes it. */
   private ended: { query: WebGLQuery; tag: number } | undefined;
 
@@ -34,7 +36,7 @@ export class FrameGpuClock {
   begin(): void {
     const { gl, ext } = this;
     if (!ext || this.open || this.pending.length >= MAX_PENDING || gl.isContextLost()) return;
-    const q = gl.createQuery();
+    const q = this.pool.pop() ?? gl.createQuery();
     if (!q) return;
     gl.beginQuery(ext.TIME_ELAPSED_EXT, q);
     this.open = q;
@@ -75,7 +77,11 @@ export class FrameGpuClock {
     return this.arrived.splice(0);
   }
 
-  /** Read the results that have come back (in order: a later query is never done before an earlier one). */
+  /**
+   * Read the results that have come back (in order: a later query is never done before an earlier
+   * one). The disjoint flag is read only once a result is there to judge: a frame in flight costs one
+   * availability check. A query read goes back to the pool for the next frame.
+   */
   private collect(): void {
     const { gl, ext } = this;
     if (!ext || this.pending.length === 0) return;
@@ -83,13 +89,14 @@ export class FrameGpuClock {
       this.pending.length = 0;
       return;
     }
-    const disjoint = Boolean(gl.getParameter(ext.GPU_DISJOINT_EXT));
+    let disjoint: boolean | undefined;
     while (this.pending.length > 0) {
       const p = this.pending[0];
       if (!p || !gl.getQueryParameter(p.query, gl.QUERY_RESULT_AVAILABLE)) break;
       this.pending.shift();
+      disjoint ??= Boolean(gl.getParameter(ext.GPU_DISJOINT_EXT));
       if (!disjoint) this.arrived.push({ tag: p.tag, ms: Number(gl.getQueryParameter(p.query, gl.QUERY_RESULT)) / 1e6 });
-      gl.deleteQuery(p.query);
+      this.pool.push(p.query);
     }
   }
 
@@ -99,5 +106,6 @@ export class FrameGpuClock {
     this.ended = undefined;
     this.pending.length = 0;
     this.arrived.length = 0;
+    this.pool.length = 0; // queries of a lost context are gone with it
   }
 }
