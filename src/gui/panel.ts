@@ -111,6 +111,9 @@ export function createPanel(app: App, actions: PanelActions, container: HTMLElem
   };
 
   const rebuild = (): void => {
+    // gui=0 (read from the URL once, at start) never shows the panel: no folders to build on every
+    // switch, and none of their listening controllers polling each animation frame
+    if (!app.gui) return;
     for (const f of folders) f.destroy();
     folders = [];
     picker = picker.options(options()).name('technique').onChange(onPick).listen(); // imports add entries
