@@ -6,6 +6,7 @@ import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { expect, openLab, test } from './fixtures';
 import { DEFAULT_BUDGET_MS } from '../src/scene-params';
+import { FIRST_FRAME_STRIP_MS } from '../src/app/frame-cost';
 
 const FILE = 'techniques/triplanar.glsl';
 /** Triplanar with the scene traced 7 times per pixel: the same image, many times the cost. */
@@ -103,9 +104,9 @@ test('lab.compileInfo says whether edits compile in the background (SwiftShader:
   expect(consoleErrors).toEqual([]);
 });
 
-test('a saved shader shows its first frame whole, not in strips; the idle frames after it come in strips', async ({ page, consoleErrors }) => {
+test('a saved shader shows its first frame whole (strips of FIRST_FRAME_STRIP_MS at most), not in strips of the budget; the idle frames after it come in strips', async ({ page, consoleErrors }) => {
   test.setTimeout(180_000);
-  await openLab(page, 'technique=triplanar&gui=0');
+  await openLab(page, 'technique=triplanar&gui=0&size=480x270');
   // what a save in the dev server does: the whole source map, with the saved file's new text, as a
   // "lab:shaders" event (no lab call waits for its frame, so the frame budget applies)
   // a string, so no transpiler rewrites the dynamic import; Vite serves the module
@@ -138,12 +139,16 @@ test('a saved shader shows its first frame whole, not in strips; the idle frames
   await save(heavy());
   // the heavy program idles in strips: the frame cost it learned says so
   await expect.poll(() => page.evaluate(() => window.lab?.frameStats().strips ?? 1), { timeout: 60_000 }).toBeGreaterThan(1);
+  const { strips: idle, frameMs } = (await page.evaluate(() => window.lab?.frameStats())) ?? { strips: 0, frameMs: 0 };
   const v = await page.evaluate(() => window.lab?.programVersion() ?? -1);
-  // saved again, as heavy: its first frame is drawn whole, the ones after it in strips again
+  // saved again, as heavy: its first frame is drawn whole (in strips of FIRST_FRAME_STRIP_MS if it
+  // costs more than 1.5 of them), the ones after it in strips of the budget again
   await save(heavy().replace('fragColor = ', 'fragColor = 0.99 * '));
   await expect.poll(async () => (await firstStrips()).some(([version]) => version > v), { timeout: 60_000 }).toBe(true);
   const first = (await firstStrips()).find(([version]) => version > v);
-  expect(first?.[1], `the first frame of version ${first?.[0]}`).toBe(1);
+  console.log(`heavy triplanar 480x270: ${frameMs.toFixed(0)} ms per whole frame, idle in ${idle} strips, a new version's first frame in ${first?.[1]}`);
+  expect(first?.[1], `the first frame of version ${first?.[0]}: fewer strips than idle`).toBeLessThan(idle);
+  if (frameMs <= 1.5 * FIRST_FRAME_STRIP_MS) expect(first?.[1], `the first frame of version ${first?.[0]} at ${frameMs.toFixed(0)} ms`).toBe(1);
   await expect.poll(() => page.evaluate(() => window.lab?.frameStats().strips ?? 1), { timeout: 60_000 }).toBeGreaterThan(1);
   expect(await page.evaluate(() => window.lab?.errors())).toEqual([]);
   await save(null);

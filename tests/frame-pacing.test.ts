@@ -62,7 +62,10 @@ function timerGl() {
       made.push(q);
       return q;
     },
-    beginQuery: () => calls.push('begin'),
+    beginQuery: (_target: number, q: object) => {
+      available.delete(q); // a query begun again has no result until the GPU is through it
+      calls.push('begin');
+    },
     endQuery: () => calls.push('end'),
     deleteQuery: () => calls.push('delete'),
     flush: () => calls.push('flush'),
@@ -114,17 +117,31 @@ describe('FrameGpuClock as the frame fence', () => {
     clock.end(1);
     expect(clock.frameFence()).toBeUndefined();
   });
-  it('reuses the queries it has read: one query object for frame after frame, none deleted', () => {
+  it('reuses the queries it has read: one query object for frame after frame, none deleted; clear() drops them', () => {
     const { gl, finish, calls, made } = timerGl();
     const clock = new FrameGpuClock(gl);
     for (let f = 0; f < 3; f++) {
       clock.begin();
       clock.end(f);
+      expect(clock.poll(), 'no result before the GPU is through the frame').toEqual([]);
       finish(0);
       expect(clock.poll()).toEqual([{ tag: f, ms: 5 }]);
     }
     expect(made).toHaveLength(1);
     expect(calls).not.toContain('delete');
+    // a query still in flight is not handed out again
+    clock.begin();
+    clock.end(3);
+    clock.begin();
+    clock.end(4);
+    expect(made, 'the second frame needs a query of its own').toHaveLength(2);
+    // context lost or restored: the pool's queries belong to the old context
+    finish(0);
+    finish(1);
+    expect(clock.poll()).toHaveLength(2);
+    clock.clear();
+    clock.begin();
+    expect(made).toHaveLength(3);
   });
   it('reads the disjoint flag only once a result has come back, so a disjoint period during a frame drops that frame', () => {
     const { gl, finish, calls, state } = timerGl();
@@ -140,5 +157,22 @@ describe('FrameGpuClock as the frame fence', () => {
     clock.end(8);
     finish(0);
     expect(clock.poll()).toEqual([{ tag: 8, ms: 5 }]);
+  });
+  it('a disjoint period drops every frame in flight across it, also those whose results come later', () => {
+    const { gl, finish, state } = timerGl();
+    const clock = new FrameGpuClock(gl);
+    clock.begin();
+    clock.end(1);
+    clock.begin();
+    clock.end(2);
+    state.disjoint = true;
+    finish(0);
+    expect(clock.poll()).toEqual([]);
+    finish(1);
+    expect(clock.poll(), 'the second frame was in flight during the jump too').toEqual([]);
+    clock.begin(); // takes the query read last (made[1]) from the pool
+    clock.end(3);
+    finish(1);
+    expect(clock.poll()).toEqual([{ tag: 3, ms: 5 }]);
   });
 });

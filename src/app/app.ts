@@ -19,7 +19,7 @@ import { Clock } from './clock';
 import { Compositor, type CompositorScene } from './compositor';
 import { type DrawInputs, drawCallFor } from './draw-call';
 import { FrameBudget } from './frame-budget';
-import { FrameCost } from './frame-cost';
+import { FIRST_FRAME_STRIP_MS, FrameCost } from './frame-cost';
 import { FramePacer } from './frame-pacing';
 import { Mouse, type OrbitDelta } from './mouse';
 import type { ProgramRun } from './program-run';
@@ -317,17 +317,18 @@ export class App {
   /**
    * Frames that cost more than 1.5 budgets at the size they render at (below full resolution too,
    * once the budget's smallest scale is not enough) are drawn in strips of about one budget, so an
-   * input waits for one strip, not a frame. Never for a caller waiting for a frame or anything exact,
-   * nor for a program's first whole frame (a hot reload, an edit, a switch): its strips would each
-   * wait for the next animation frame after the one before, and the user is waiting to see it (a
-   * reload's first frame came ~1.3x the raw compile+link+draw in strips, ~1.05x whole:
-   * BENCH_ONLY=hot npm run bench).
+   * input waits for one strip, not a frame. Never for a caller waiting for a frame or anything exact.
+   * A program's first whole frame (a hot reload, an edit, a switch) takes strips of
+   * FIRST_FRAME_STRIP_MS, so it is mostly drawn whole: in strips of one budget each would wait for
+   * the animation frame after the one before, while the user waits to see it (a reload's first frame
+   * came ~1.3x the raw compile+link+draw in strips, ~1.05x whole: BENCH_ONLY=hot npm run bench).
    */
   private stripCount(width: number, height: number): number {
-    if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0 || this.shownVersion !== this.programs.version) return 1;
+    if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0) return 1;
     const budget = this.budget.budgetMs;
     if (budget <= 0) return 1;
-    const per = this.budget.interacting(performance.now()) ? budget : Math.max(budget, IDLE_STRIP_MS);
+    const first = this.shownVersion !== this.programs.version;
+    const per = first ? Math.max(budget, FIRST_FRAME_STRIP_MS) : this.budget.interacting(performance.now()) ? budget : Math.max(budget, IDLE_STRIP_MS);
     return this.cost.strips(width, height, per);
   }
 

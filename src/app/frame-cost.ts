@@ -2,6 +2,14 @@
 // the pixels it shaded. It sizes strips (a frame too slow for one submission is drawn in several,
 // app.ts) and gives the frame budget its frame times at the scale it renders at. Pure logic.
 
+/**
+ * A program's first frame (a hot reload, an edit, a switch) is drawn in strips of about this many ms
+ * at most: whole up to 1.5x it. The user is waiting to see it, and strips of one budget would each
+ * wait for the animation frame after the one before; the cap keeps an input (and a GPU watchdog)
+ * from waiting on one draw of seconds.
+ */
+export const FIRST_FRAME_STRIP_MS = 200;
+
 /** The most strips a frame is drawn in (each at least one row). */
 export const MAX_STRIPS = 256;
 

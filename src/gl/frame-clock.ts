@@ -9,19 +9,26 @@ import type { Fence } from './fence';
 
 type TimerExt = { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number };
 
+/** A frame's query waiting for its result; tainted once a disjoint period was seen while it was in flight. */
+interface Pending {
+  query: WebGLQuery;
+  tag: number;
+  tainted?: boolean;
+}
+
 /** The most queries waiting for their results (a GPU that never answers cannot pile them up). */
 const MAX_PENDING = 8;
 
 export class FrameGpuClock {
   private readonly ext: TimerExt | null;
-  private readonly pending: { query: WebGLQuery; tag: number }[] = [];
+  private readonly pending: Pending[] = [];
   /** Results read from the GPU that poll() has not handed out yet. */
   private readonly arrived: { tag: number; ms: number }[] = [];
   private open: WebGLQuery | undefined;
   /** Queries read and free for another frame (a frame costs no GL object of its own). */
   private readonly pool: WebGLQuery[] = [];
   /** The query of the frame ended last, until frameFence() takes it. */
-  private ended: { query: WebGLQuery; tag: number } | undefined;
+  private ended: Pending | undefined;
 
   constructor(private readonly gl: GL) {
     this.ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerExt | null;
@@ -89,13 +96,16 @@ export class FrameGpuClock {
       this.pending.length = 0;
       return;
     }
-    let disjoint: boolean | undefined;
+    let read = false;
     while (this.pending.length > 0) {
       const p = this.pending[0];
       if (!p || !gl.getQueryParameter(p.query, gl.QUERY_RESULT_AVAILABLE)) break;
       this.pending.shift();
-      disjoint ??= Boolean(gl.getParameter(ext.GPU_DISJOINT_EXT));
-      if (!disjoint) this.arrived.push({ tag: p.tag, ms: Number(gl.getQueryParameter(p.query, gl.QUERY_RESULT)) / 1e6 });
+      // reading the flag clears it: a disjoint period taints every query in flight, also the ones
+      // whose results come later
+      if (!read && gl.getParameter(ext.GPU_DISJOINT_EXT)) for (const q of [p, ...this.pending]) q.tainted = true;
+      read = true;
+      if (!p.tainted) this.arrived.push({ tag: p.tag, ms: Number(gl.getQueryParameter(p.query, gl.QUERY_RESULT)) / 1e6 });
       this.pool.push(p.query);
     }
   }

@@ -112,7 +112,7 @@ export function createPanel(app: App, actions: PanelActions, container: HTMLElem
 
   const rebuild = (): void => {
     // gui=0 (read from the URL once, at start) never shows the panel: no folders to build on every
-    // switch, and none of their listening controllers polling each animation frame
+    // switch (nor their listening controllers, which poll every animation frame)
     if (!app.gui) return;
     for (const f of folders) f.destroy();
     folders = [];
@@ -142,6 +142,10 @@ export function createPanel(app: App, actions: PanelActions, container: HTMLElem
   };
   const last: GUI[] = [];
   rebuild();
-  if (!app.gui) gui.hide();
+  if (!app.gui) {
+    gui.hide();
+    // a listening controller polls its value every animation frame, shown or not
+    for (const c of gui.controllersRecursive()) c.listen(false);
+  }
   return { gui, rebuild, keepLast: (f) => void last.push(f) };
 }
