@@ -327,9 +327,9 @@ export class App {
     if (this.cleared || this.firstFrame || this.afterFrame.length > 0 || this.exact > 0) return 1;
     const budget = this.budget.budgetMs;
     if (budget <= 0) return 1;
-    const first = this.shownVersion !== this.programs.version;
-    const per = first ? Math.max(budget, FIRST_FRAME_STRIP_MS) : this.budget.interacting(performance.now()) ? budget : Math.max(budget, IDLE_STRIP_MS);
-    return this.cost.strips(width, height, per);
+    // a program's first frame, else an input's frame (one budget), else an idle one; never under a budget
+    const per = this.shownVersion !== this.programs.version ? FIRST_FRAME_STRIP_MS : this.budget.interacting(performance.now()) ? budget : IDLE_STRIP_MS;
+    return this.cost.strips(width, height, Math.max(budget, per));
   }
 
   /**
