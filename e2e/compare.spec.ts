@@ -122,7 +122,7 @@ test('the reference converges where brute force does not: its noise in lab.refer
   test.setTimeout(300_000);
   const w = 240;
   const h = 136;
-  await openLab(page, `technique=triplanar&t=2&samples=4&size=${w}x${h}`); // gui on: the bar lives there
+  await openLab(page, `technique=triplanar&t=2&samples=4&refine=0&size=${w}x${h}`); // gui on: the bar lives there; the plain N x N (refinement: the next test)
   // N/2 against N, the same view: the filtered reference agrees with itself far better than brute force
   const agree = (quality: 'reference' | 'brute') =>
     page.evaluate(async (q) => {
@@ -162,6 +162,56 @@ test('the reference converges where brute force does not: its noise in lab.refer
   expect(bad).toMatch(/samples must be/);
   const badCrop = await page.evaluate(() => window.lab?.reference({ crop: [-5, 0, 1e9, 3] }).then(() => 'rendered', (e: Error) => e.message));
   expect(badCrop).toMatch(/crop must be/);
+  expect(consoleErrors).toEqual([]);
+});
+
+test('the reference refines where N/2 and N disagree: those pixels drawn again at 2N, the rest untouched, on the page as in lab.reference', async ({ page, consoleErrors }) => {
+  test.setTimeout(300_000);
+  const [w, h] = [160, 90];
+  await openLab(page, `technique=tiling-hex&t=2&samples=4&size=${w}x${h}`);
+  const r = await page.evaluate(async () => {
+    const lab = window.lab;
+    if (!lab) throw new Error('no lab');
+    const plain = await lab.reference({ refine: 0 });
+    const one = await lab.reference({ refine: 1 });
+    const fine = await lab.reference({ samples: 8, refine: 0, noise: false });
+    const two = await lab.reference({ refine: 2 });
+    const half = plain.noise?.image ?? new Uint8Array(0);
+    // the rule: a pixel is drawn again where N/2 and N differ by 2 levels or more in a channel
+    const diff = (a: Uint8Array, b: Uint8Array, p: number) => Math.max(...[0, 1, 2].map((c) => Math.abs((a[4 * p + c] ?? 0) - (b[4 * p + c] ?? 0))));
+    let masked = 0;
+    let wrong = 0;
+    const px = plain.data.length / 4;
+    for (let p = 0; p < px; p++) {
+      const m = diff(half, plain.data, p) >= 2;
+      if (m) masked++;
+      // drawn again: the 2N image, and N becomes the estimate's coarser one; elsewhere both as they were
+      const [ref, coarser] = m ? [fine.data, plain.data] : [plain.data, half];
+      if (diff(one.data, ref, p) !== 0 || diff(one.noise?.image ?? new Uint8Array(0), coarser, p) !== 0) wrong++;
+    }
+    const pair = (x: { data: Uint8Array; noise?: { image: Uint8Array } }) => [Array.from(x.noise?.image ?? []), Array.from(x.data)];
+    return { px, masked, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
+  });
+  expect(r.masked, `${r.masked} of ${r.px} pixels`).toBeGreaterThan(0);
+  expect(r.masked).toBeLessThan(r.px / 2); // a small part of the image: the horizon band and the edges
+  expect(r.wrong, 'pixels that are not what the rule says').toBe(0);
+  expect(r.one).toEqual([{ n: 8, pixels: r.masked }]);
+  expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });
+  expect(r.two?.[1]?.n).toBe(16);
+  expect(r.two?.[1]?.pixels ?? Infinity).toBeLessThan(r.masked); // only where N and 2N still disagree
+  // each level lowers the estimate: measured here 39.0, 43.5, 47.2 dB
+  const floors = r.pairs.map(([a = [], b = []]) => psnrOf(new Uint8Array(a), new Uint8Array(b)));
+  const [f0 = 0, f1 = 0, f2 = 0] = floors;
+  expect(f1, `floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB`).toBeGreaterThan(f0 + 2);
+  expect(f2).toBeGreaterThan(f1 + 2);
+  // the page's reference view refines alike: its bar says so, and it ends on lab.reference's image
+  await page.evaluate(() => window.lab?.set({ params: { quality: 'reference' } }));
+  const bar = page.locator('#reference-progress');
+  await expect(bar).toContainText(/reference, 4×4 rays \+ 2×2 for where to refine/);
+  await expect(bar).toContainText(/refining \d+ pixels at 8×8 rays/, { timeout: 120_000 });
+  await expect(bar).toBeHidden({ timeout: 120_000 });
+  const shown = await captureCanvas(page);
+  expect(same(shown, r.twoData), 'page reference vs lab.reference, refine 2').toBe(0);
   expect(consoleErrors).toEqual([]);
 });
 

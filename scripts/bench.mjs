@@ -16,9 +16,11 @@
 //   - the histogram-preserving tables (src/tiling/histogram.ts) built from a 512x512 and a 2048x2048
 //     image, in Node (the transform math alone: the page adds a read-back and an upload), beside
 //     the 512x512 build (how it scales with the pixel count);
-//   - the reference at 480x270, N = 8 (triplanar, orbit): the filtered reference alone and with its
-//     noise estimate (N/2 too, as lab.reference and the report render it), beside quality=brute,
-//     the former mode (every fetch at the finest mip), interleaved so load drift hits all alike.
+//   - the reference at 480x270, N = 8 (triplanar, orbit): the filtered reference alone, with its
+//     noise estimate (N/2 too) and refined as lab.reference and the report render it (the default
+//     refine levels), beside quality=brute, the former mode (every fetch at the finest mip),
+//     interleaved so load drift hits all alike; and triplanar and tiling-hex refined beside their
+//     plain reference + noise (refine=0, the design before refinement).
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
 // BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
 // BENCH_TECHNIQUES=a,b the typing section's techniques (default all);
@@ -373,16 +375,27 @@ try {
     for (const [size, ms] of builds) figure(`histogram tables, ${size}x${size} image`, ms, builds[0][1], 'ms', 'the 512x512 build');
   }
   if (ONLY.includes('reference')) {
-    await page.goto(base + QUERY + '&t=2&samples=8');
-    await page.evaluate(() => window.lab.ready);
-    const modes = { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false }, 'reference + noise': { quality: 'reference', noise: true } };
-    const took = Object.fromEntries(Object.keys(modes).map((k) => [k, []]));
-    for (let i = 0; i < REF_RUNS; i++) {
-      for (const [name, opts] of Object.entries(modes)) {
-        took[name].push(await page.evaluate(async (o) => { const t0 = performance.now(); await window.lab.reference(o); return performance.now() - t0; }, opts));
+    // the plain N x N reference (refine 0, the design before refinement) and the default, refined
+    // where N/2 and N disagree; triplanar, and tiling-hex (the most refined) beside its plain one
+    const time = (o) => page.evaluate(async (o) => { const t0 = performance.now(); const r = await window.lab.reference(o); return [performance.now() - t0, r.noise?.refined ?? []]; }, o);
+    const refinedAs = {};
+    for (const slug of ['triplanar', 'tiling-hex']) {
+      await page.goto(`${base}?technique=${slug}&size=480x270&gui=0&t=2&samples=8`);
+      await page.evaluate(() => window.lab.ready);
+      const modes = slug === 'triplanar'
+        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' } }
+        : { 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' } };
+      const took = Object.fromEntries(Object.keys(modes).map((k) => [k, []]));
+      for (let i = 0; i < REF_RUNS; i++) {
+        for (const [name, opts] of Object.entries(modes)) {
+          const [ms, refined] = await time(opts);
+          took[name].push(ms);
+          if (refined.length > 0) refinedAs[slug] = refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ');
+        }
       }
+      if (slug === 'triplanar') for (const name of ['reference', 'reference + noise', 'reference + noise, refined']) figure(`reference 480x270 N=8, triplanar, ${name}`, took[name], took.brute, 'ms', 'brute force (quality=brute)');
+      figure(`reference 480x270 N=8, ${slug}, refined (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise'], 'ms', 'the plain reference + noise (refine=0)');
     }
-    for (const name of ['reference', 'reference + noise']) figure(`reference 480x270 N=8, ${name}`, took[name], took.brute, 'ms', 'brute force (quality=brute)');
   }
   writeFileSync(OUT, `${JSON.stringify({ renderer, runs: RUNS, date: new Date().toISOString(), figures }, null, 2)}\n`);
   console.log(`\n${figures.length} figures written to ${OUT}`);

@@ -37,7 +37,7 @@ try {
   console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n} (PSNR dB)`);
   for (const s of slugs) {
     const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
-    console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s)`);
+    console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s; refined ${r.refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ') || 'none'})`);
   }
   if (!process.argv.includes('--no-bias')) {
     // GL rows count from the bottom: the horizon band of the orbit view, and the sphere

@@ -145,6 +145,19 @@ export const samples: FloatParam = {
   uniform: false,
 };
 
+export const refine: FloatParam = {
+  kind: 'float',
+  group: 'view',
+  name: 'refine',
+  label: 'reference refinement levels',
+  min: 0,
+  max: 3,
+  step: 1,
+  default: 2,
+  uniform: false,
+  help: 'the reference draws again at 2N the pixels where N/2 and N disagree by 2 levels or more, then at 4N where N and 2N still do, up to this many times (0 = plain N x N)',
+};
+
 export const diffGain: FloatParam = {
   kind: 'float',
   group: 'view',
@@ -172,6 +185,6 @@ export const aspect: ChoiceParam = {
 };
 
 export const sceneParams = [camera, yaw, pitch, dist, scale, derivatives] as const;
-export const measureParams = [quality, samples, diffGain] as const;
+export const measureParams = [quality, samples, refine, diffGain] as const;
 export const samplerParams = [filter, aniso, res, budget] as const;
 export const layoutParams = [aspect] as const;

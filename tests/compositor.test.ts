@@ -26,6 +26,7 @@ interface Drawn {
   target: string;
   scissor?: readonly number[];
   uniforms: Record<string, unknown>;
+  mask?: unknown;
 }
 
 function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<string, SourceError[]>; width?: number; height?: number } = {}) {
@@ -35,6 +36,9 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
   const compiled: string[] = [];
   const diffs: unknown[][] = [];
   let targets = 0;
+  /** Each offscreen target's pixels (RGBA8): what the refinement reads back and writes. */
+  const images = new Map<string, Uint8Array>();
+  const masks: { texture: WebGLTexture; disposed: boolean }[] = [];
   const scene: CompositorScene = {
     tech: A,
     params: { ...carryOver(A.params, {}), ...over.params } as CompositorScene['params'],
@@ -65,17 +69,21 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
     },
     drawer: {
       draw: (call, target, scissor) =>
-        void drawn.push({ program: String((call.info as unknown as { program: string }).program), view: call.uniforms.view, target: name(target), scissor, uniforms: call.uniforms }),
+        void drawn.push({ program: String((call.info as unknown as { program: string }).program), view: call.uniforms.view, target: name(target), scissor, uniforms: call.uniforms, mask: call.mask }),
     },
     createTarget: (): Target => {
       const id = `target${targets++}`;
       let size = '';
+      images.set(id, new Uint8Array(0));
       return {
+        read: () => (images.get(id) ?? new Uint8Array(0)).slice(),
+        write: (data) => void images.set(id, data.slice()),
         framebuffer: { name: id } as unknown as WebGLFramebuffer,
         texture: { name: `${id}.texture` } as unknown as WebGLTexture,
         ensure: (w, h) => {
           const fresh = size !== `${w}x${h}`;
           size = `${w}x${h}`;
+          if (fresh) images.set(id, new Uint8Array(w * h * 4));
           return fresh;
         },
         blitTo: (to) => void drawn.push({ program: 'blit', view: undefined, target: `${id}->${name(to)}`, uniforms: {} }),
@@ -83,8 +91,13 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
       };
     },
     createDiff: () => ({ draw: (...args) => void diffs.push(args) }),
+    createMask: (w, h, bytes) => {
+      const m = { texture: { name: `mask${masks.length}`, w, h, bytes } as unknown as WebGLTexture, disposed: false, dispose: () => void (m.disposed = true) };
+      masks.push(m);
+      return m;
+    },
   };
-  return { compositor: new Compositor(deps), drawn, pins, compiled, diffs, scene };
+  return { compositor: new Compositor(deps), drawn, pins, compiled, diffs, scene, images, masks };
 }
 
 describe('Compositor', () => {
@@ -216,7 +229,7 @@ describe('Compositor', () => {
   it('renders the reference in strips, top down over the plain image, then holds', () => {
     const h = 100;
     const n = 8;
-    const { compositor, drawn, pins, scene } = setup({ params: { quality: 'reference', samples: n }, height: h });
+    const { compositor, drawn, pins, scene } = setup({ params: { quality: 'reference', samples: n, refine: 0 }, height: h });
     const rows = referenceStripRows(h, n);
     const frames = Math.ceil(h / rows);
     expect(frames).toBeGreaterThan(1);
@@ -285,7 +298,7 @@ describe('Compositor', () => {
   it('view=noise: the reference at N, then at N/2 in a second target, then |R(N/2) - R(N)| as a heatmap', () => {
     const h = 100;
     const n = 4;
-    const { compositor, drawn, diffs, scene } = setup({ params: { quality: 'reference', samples: n, view: 'noise', gain: 8 }, height: h });
+    const { compositor, drawn, diffs, scene } = setup({ params: { quality: 'reference', samples: n, view: 'noise', gain: 8, refine: 0 }, height: h });
     const frames = Math.ceil(h / referenceStripRows(h, n)) + Math.ceil(h / referenceStripRows(h, n / 2));
     const done: boolean[] = [];
     // time running: the clock moves on every frame, and every strip still shows the instant it started at
@@ -303,6 +316,56 @@ describe('Compositor', () => {
     expect(diffs).toHaveLength(1);
     expect(diffs[0]?.slice(0, 3)).toEqual([{ name: 'target0.texture' }, { name: 'target1.texture' }, 8]);
     expect(compositor.progress).toBe(1);
+  });
+
+  it('refines: after N and N/2 it draws again at 2N, then 4N, only the pixels where the two still disagree', () => {
+    const [w, h, n] = [40, 20, 4];
+    const { compositor, drawn, scene, images, masks } = setup({ params: { quality: 'reference', samples: n, refine: 2 }, width: w, height: h });
+    const frames = Math.ceil(h / referenceStripRows(h, n)) + Math.ceil(h / referenceStripRows(h, n / 2));
+    for (let i = 0; i < frames; i++) expect(compositor.draw()).toBe(false); // N and N/2 drawn, refinement to come
+    expect(referenceProgress.label).toContain('2×2 for where to refine');
+    // what the GPU drew: N/2 and N agree except at two pixels (row 3, x 5: 3 levels; row 15, x 30: 2
+    // levels) and differ by 1 level, below the threshold, at a third
+    const px = (x: number, y: number) => 4 * (y * w + x);
+    const full = new Uint8Array(w * h * 4).fill(100);
+    const half = full.slice();
+    half[px(5, 3)] = 103;
+    half[px(30, 15) + 2] = 98;
+    half[px(10, 10) + 1] = 101;
+    images.set('target0', full);
+    images.set('target1', half);
+    drawn.length = 0;
+    expect(compositor.draw()).toBe(false);
+    const level1 = drawn.filter((d) => d.program === 'triplanar:ref');
+    expect(level1).toHaveLength(1); // two pixels: one strip
+    expect(level1[0]).toMatchObject({ target: 'target0', uniforms: expect.objectContaining({ u_refN: 2 * n, u_refMasked: true, u_footprint: 1 / (2 * n) }) });
+    // the strip spans the rows of the two pixels, the mask says which
+    expect(level1[0]?.scissor).toEqual([0, 3, w, 13]);
+    const bytes = (masks[0]?.texture as unknown as { bytes: Uint8Array }).bytes;
+    expect([...bytes.keys()].filter((p) => bytes[p] !== 0)).toEqual([3 * w + 5, 15 * w + 30]);
+    expect(level1[0]?.mask).toBe(masks[0]?.texture);
+    // the N/2 image now holds N's pixels where they are drawn again: the estimate becomes |R(N) - R(2N)|
+    expect(images.get('target1')?.[px(5, 3)]).toBe(100);
+    expect(images.get('target1')?.[px(10, 10) + 1]).toBe(101); // not refined: still N/2
+    expect(referenceProgress.label).toBe('refining 2 pixels at 8×8 rays');
+    // the 2N draw changed one of them by 4 levels (still disagreeing), the other by 1 (settled)
+    images.get('target0')?.set([104], px(5, 3));
+    images.get('target0')?.set([101], px(30, 15));
+    drawn.length = 0;
+    expect(compositor.draw()).toBe(false);
+    expect(masks[0]?.disposed).toBe(true);
+    const level2 = drawn.filter((d) => d.program === 'triplanar:ref');
+    expect(level2.map((d) => [d.uniforms.u_refN, d.scissor])).toEqual([[4 * n, [0, 3, w, 1]]]);
+    const bytes2 = (masks[1]?.texture as unknown as { bytes: Uint8Array }).bytes;
+    expect([...bytes2.keys()].filter((p) => bytes2[p] !== 0)).toEqual([3 * w + 5]);
+    // two levels asked for: done, and it holds
+    drawn.length = 0;
+    expect(compositor.draw()).toBe(true);
+    expect(masks[1]?.disposed).toBe(true);
+    expect(drawn.map((d) => d.program)).toEqual(['blit']);
+    expect(compositor.progress).toBe(1);
+    scene.time += 1; // running: it holds
+    expect(compositor.draw()).toBe(true);
   });
 
   it('falls back to the plain image when the reference does not compile', () => {

@@ -2,6 +2,7 @@
 // requestAnimationFrame that never throws. Touches WebGL only through gl/. The compositor, safe
 // mode, measure() and probes get the few collaborators they use from here, never the App itself.
 import { type GL, contextLost } from '../gl/context';
+import { MaskTexture } from '../gl/mask-texture';
 import { DiffPass } from '../gl/diff-pass';
 import { Drawer, type DrawCall } from '../gl/draw';
 import { createFence } from '../gl/fence';
@@ -273,6 +274,7 @@ export class App {
       drawCall: (o, r) => this.drawCall(o, r),
       createTarget: () => new RenderTarget(gl),
       createDiff: () => new DiffPass(gl),
+      createMask: (w, h, bytes) => new MaskTexture(gl, w, h, bytes),
     });
   }
 

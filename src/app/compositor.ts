@@ -11,7 +11,7 @@ import type { DrawCallFor, ProgramRun } from './program-run';
 import type { Programs } from './programs';
 import { viewNeedsInstrument } from '../shaders/prelude';
 import { compileReference, referenceMode } from './reference';
-import { type ReferenceScene, ReferenceView } from './reference-view';
+import { type ReferenceScene, ReferenceView, type ReferenceViewDeps } from './reference-view';
 
 export type { Target } from './offscreen-target';
 
@@ -29,6 +29,8 @@ export interface CompositorDeps {
   createTarget(): Target;
   /** The |A - B| heatmap pass onto the canvas (gl/diff-pass.ts), made on first use. */
   createDiff(): { draw(a: WebGLTexture, b: WebGLTexture, gain: number, width: number, height: number): void };
+  /** A refinement mask texture for the reference view (gl/mask-texture.ts). */
+  createMask: ReferenceViewDeps['createMask'];
 }
 
 /** The reference view's scene (channelGeneration restarts the reference), and how this frame is drawn. */
@@ -198,6 +200,7 @@ export class Compositor {
       drawer: d.drawer,
       createTarget: () => d.createTarget(),
       createDiff: () => d.createDiff(),
+      createMask: (w, h, bytes) => d.createMask(w, h, bytes),
       runReference: (t, p) => this.runReference(t, p),
       pin: (info) => this.pin(info),
       current: () => d.programs.current?.info,

@@ -1,12 +1,32 @@
 // The page's reference view (quality=reference or brute): one strip per frame, top to bottom, over
-// the plain image, then it holds. With view=noise it goes on to render the same reference at N/2
-// and shows |R(N/2) - R(N)| x gain as a heatmap: the reference's own error, where it is.
+// the plain image, then it holds. It goes on to render the same reference at N/2 (for view=noise,
+// or to refine: `refine` levels), then draws again at 2N, 4N, ... the pixels where the two still
+// disagree (reference.ts refine, the same rule as lab.reference); view=noise shows
+// |R(N/2) - R(N)| x gain as a heatmap, where refined the last two levels': the reference's own
+// error, where it is.
 import type { DrawCall } from '../gl/draw';
 import type { ParamValues } from '../params';
 import type { Technique } from '../techniques';
 import type { Target } from './offscreen-target';
 import type { DrawCallFor, ProgramRun } from './program-run';
-import { frozenAt, halfN, referenceMode, referenceParams, referenceProgress, referenceStripRows, referenceUniforms, startProgress, stepProgress } from './reference';
+import {
+  type PixelMask,
+  applyRefinement,
+  extendProgress,
+  frozenAt,
+  halfN,
+  passStrips,
+  referenceMode,
+  referenceParams,
+  referenceProgress,
+  referenceStripRows,
+  referenceUniforms,
+  refineLevels,
+  refinementMask,
+  refiningLabel,
+  startProgress,
+  stepProgress,
+} from './reference';
 
 type Scissor = readonly [number, number, number, number];
 
@@ -16,6 +36,8 @@ export interface ReferenceViewDeps {
   drawer: { draw(call: DrawCall, target?: WebGLFramebuffer | null, scissor?: Scissor): void };
   createTarget(): Target;
   createDiff(): { draw(a: WebGLTexture, b: WebGLTexture, gain: number, width: number, height: number): void };
+  /** A refinement level's mask as a texture (gl/mask-texture.ts). */
+  createMask(width: number, height: number, bytes: Uint8Array): { texture: WebGLTexture; dispose(): void };
   /** The reference variant of a technique (compiled, its errors reported by the caller). */
   runReference(tech: Technique, params: ParamValues): ProgramRun | undefined;
   /** Keep the program drawn from eviction. */
@@ -44,9 +66,18 @@ interface Strips {
   row: number;
 }
 
+/** The refinement after both images: levels done, the one drawing, and which pixels the last one drew. */
+interface Refining {
+  done: number;
+  settled: boolean;
+  eligible?: Uint8Array;
+  level?: { n: number; mask: PixelMask; texture: { texture: WebGLTexture; dispose(): void }; strips: [number, number][]; next: number };
+}
+
 export class ReferenceView {
   private readonly full: Strips = { target: undefined, row: 0 };
   private readonly half: Strips = { target: undefined, row: 0 };
+  private refining: Refining = { done: 0, settled: true };
   private diff: ReturnType<ReferenceViewDeps['createDiff']> | undefined;
   private key = '';
   /** The scene time the image is rendered at (every strip at the same instant). */
@@ -66,6 +97,8 @@ export class ReferenceView {
     const run = this.deps.runReference(scene.tech, scene.params);
     const n = Math.max(1, Math.round(Number(scene.params.samples ?? 8)));
     const noise = scene.params.view === 'noise';
+    const levels = refineLevels(scene.params);
+    const withHalf = noise || levels > 0;
     const params = referenceParams(mode, scene.params);
     // with time running a restart per frame would never finish: the image holds the instant it
     // started at (its progress label says which); paused, a new time is a new image
@@ -73,7 +106,7 @@ export class ReferenceView {
     const restart = key !== this.key;
     const at = frozenAt(restart ? scene.time : this.at);
     const call = run && drawCall({ ...at, ...referenceUniforms(mode, n) }, { ...run, params });
-    const callHalf = noise && run ? drawCall({ ...at, ...referenceUniforms(mode, halfN(n)) }, { ...run, params }) : undefined;
+    const callHalf = withHalf && run ? drawCall({ ...at, ...referenceUniforms(mode, halfN(n)) }, { ...run, params }) : undefined;
     if (!call) {
       const plain = drawCall();
       if (plain) drawer.draw(plain);
@@ -82,22 +115,26 @@ export class ReferenceView {
     this.deps.pin(call.info);
     this.full.target ??= this.deps.createTarget();
     const resized = this.full.target.ensure(w, h);
-    if (noise) (this.half.target ??= this.deps.createTarget()).ensure(w, h);
+    if (withHalf) (this.half.target ??= this.deps.createTarget()).ensure(w, h);
     if (resized || restart) {
       const plain = drawCall(at, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
       if (!plain) return true;
       this.key = key;
       this.at = Number(at.iTime);
       this.full.row = h;
-      this.half.row = noise ? h : 0;
+      this.half.row = withHalf ? h : 0;
       this.strip = 0;
+      this.dropLevel();
+      this.refining = { done: 0, settled: levels === 0 };
       drawer.draw(plain, this.full.target.framebuffer); // the plain image until the strips cover it
-      this.strips = Math.ceil(h / referenceStripRows(h, n)) + (noise ? Math.ceil(h / referenceStripRows(h, halfN(n))) : 0);
-      startProgress(`${mode}, ${n}×${n} rays${noise ? ` + ${halfN(n)}×${halfN(n)} for the noise view` : ''}${scene.paused ? '' : ` at t = ${scene.time.toFixed(2)} s (time runs on; pause to follow it)`}`, this.strips);
+      this.strips = Math.ceil(h / referenceStripRows(h, n)) + (withHalf ? Math.ceil(h / referenceStripRows(h, halfN(n))) : 0);
+      const half = withHalf ? ` + ${halfN(n)}×${halfN(n)} for ${noise ? 'the noise view' : 'where to refine'}` : '';
+      startProgress(`${mode}, ${n}×${n} rays${half}${scene.paused ? '' : ` at t = ${scene.time.toFixed(2)} s (time runs on; pause to follow it)`}`, this.strips);
     }
     if (this.full.row > 0) this.step(this.full, call, h, n);
     else if (callHalf && this.half.row > 0) this.step(this.half, callHalf, h, halfN(n));
-    const complete = this.full.row === 0 && this.half.row === 0;
+    else if (!this.refining.settled) this.refine(scene, levels, n, at, run, params);
+    const complete = this.full.row === 0 && this.half.row === 0 && this.refining.settled;
     this.progress = complete ? 1 : this.strip / Math.max(1, this.strips);
     if (noise && complete && this.half.target) {
       this.diff ??= this.deps.createDiff();
@@ -110,10 +147,50 @@ export class ReferenceView {
 
   /** The page left the reference view: an unfinished image restarts next time, and its bar goes. */
   leave(): void {
-    if (this.full.row === 0 && this.half.row === 0) return;
+    if (this.full.row === 0 && this.half.row === 0 && this.refining.settled) return;
     this.full.row = this.half.row = 0;
+    this.dropLevel();
+    this.refining = { done: 0, settled: true };
     this.key = '';
     referenceProgress.active = false;
+  }
+
+  /**
+   * One refinement strip a frame: at a level's start its mask (from both images read back), the
+   * N/2 image takes the N one's pixels there; then its strips draw those pixels again, in place.
+   */
+  private refine(scene: ReferenceScene, levels: number, n: number, at: Record<string, unknown>, run: ProgramRun | undefined, params: ParamValues): void {
+    const r = this.refining;
+    const full = this.full.target;
+    const half = this.half.target;
+    if (!run || !full || !half) return void (r.settled = true);
+    if (!r.level) {
+      const data = full.read();
+      const coarser = half.read();
+      const mask = r.done < levels ? refinementMask(scene.width, scene.height, data, coarser, r.eligible) : undefined;
+      if (!mask || mask.count === 0) return void (r.settled = true);
+      applyRefinement(mask, data, coarser, data); // where masked the N/2 image takes N's pixels (N's are drawn again)
+      half.write(coarser);
+      const fine = n * 2 ** (r.done + 1);
+      const strips = passStrips(scene.width, scene.height, fine, 0, scene.height, mask);
+      r.level = { n: fine, mask, texture: this.deps.createMask(scene.width, scene.height, mask.bytes), strips, next: 0 };
+      this.strips += strips.length;
+      extendProgress(strips.length, refiningLabel(mask.count, fine));
+    }
+    const l = r.level;
+    const call = this.deps.drawCall({ ...at, ...referenceUniforms(referenceMode(scene.params) ?? 'reference', l.n), u_refMasked: true }, { ...run, params });
+    const [y, rows] = l.strips[l.next] ?? [0, 0];
+    if (call && rows > 0) this.deps.drawer.draw({ ...call, mask: l.texture.texture }, full.framebuffer, [0, y, call.width, rows]);
+    stepProgress(++this.strip);
+    if (++l.next < l.strips.length) return;
+    r.eligible = l.mask.bytes;
+    r.done++;
+    this.dropLevel();
+  }
+
+  private dropLevel(): void {
+    this.refining.level?.texture.dispose();
+    this.refining.level = undefined;
   }
 
   private step(s: Strips, call: DrawCall, h: number, n: number): void {

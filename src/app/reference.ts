@@ -27,6 +27,7 @@
 // brute force (floor 48.7), but the reference took 111 s instead of ~10 s at 480x270.
 import type { GL } from '../gl/context';
 import type { DrawCall, Drawer } from '../gl/draw';
+import { MaskTexture } from '../gl/mask-texture';
 import { RenderTarget } from '../gl/targets';
 import { nextFrame } from '../gl/timer';
 import { psnr } from '../metrics/image-metrics';
@@ -60,12 +61,15 @@ export function referenceMode(params: Readonly<ParamValues>): ReferenceMode | un
   return q === 'reference' || q === 'brute' ? q : undefined;
 }
 
+/** The refinement levels a parameter set asks for (the `refine` parameter, 0..3). */
+export const refineLevels = (params: Readonly<ParamValues>): number => Math.min(3, Math.max(0, Math.round(Number(params.refine ?? 2)) || 0));
+
 /** N of the noise estimate's coarser reference. */
 export const halfN = (n: number): number => Math.max(1, Math.round(n / 2));
 
 /** Uniforms of a reference draw at N x N rays. */
-export function referenceUniforms(mode: ReferenceMode, n: number): Record<string, number> {
-  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n };
+export function referenceUniforms(mode: ReferenceMode, n: number): Record<string, number | boolean> {
+  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: false };
 }
 
 /** The parameters a reference draws with: the shaded image, and for `reference` the best sampler. */
@@ -97,6 +101,13 @@ export function startProgress(label: string, strips: number): void {
   Object.assign(referenceProgress, { active: true, label, strip: 0, strips, startedMs: performance.now(), etaS: NaN });
 }
 
+/** More strips than the bar was started with (a refinement level, known only once the estimate is). */
+export function extendProgress(strips: number, label: string): void {
+  referenceProgress.strips += strips;
+  referenceProgress.label = label;
+  referenceProgress.active = true;
+}
+
 export function stepProgress(strip: number): void {
   const p = referenceProgress;
   p.strip = strip;
@@ -115,6 +126,8 @@ export interface ReferenceNoise {
   /** The same over the whole image as PSNR (dB) and RMSE (8-bit levels). */
   psnr: number;
   rmse: number;
+  /** The refinement levels drawn: at each, the pixels drawn again and at what N (there, `image` is the previous level's). */
+  refined: Refinement[];
 }
 
 export interface ReferenceImage {
@@ -140,6 +153,61 @@ interface Pass {
   crop?: Crop;
   /** Uniforms that hold the scene still (iTime): both passes of one reference see the same instant. */
   at: Record<string, unknown>;
+  /** A refinement pass: only these pixels are drawn. */
+  mask?: PixelMask;
+}
+
+/** Pixels of an image to draw again: 1 byte each (0 or 255, bottom-up rows), and how many per row. */
+export interface PixelMask {
+  bytes: Uint8Array;
+  perRow: Uint32Array;
+  count: number;
+}
+
+/** The mask of pixels where `include` holds. */
+export function pixelMask(width: number, height: number, include: (p: number) => boolean): PixelMask {
+  const bytes = new Uint8Array(width * height);
+  const perRow = new Uint32Array(height);
+  let count = 0;
+  for (let p = 0; p < bytes.length; p++) {
+    if (!include(p)) continue;
+    bytes[p] = 255;
+    const y = Math.floor(p / width);
+    perRow[y] = (perRow[y] ?? 0) + 1;
+    count++;
+  }
+  return { bytes, perRow, count };
+}
+
+/**
+ * Row ranges [y, rows] of the strips of a pass: of plain rows, or for a mask strips of about the
+ * same number of rays, each from a row with a masked pixel to the last such row it takes (rows
+ * without one cost nothing: their pixels run no ray).
+ */
+export function passStrips(width: number, height: number, n: number, y0: number, rows: number, mask?: PixelMask): [number, number][] {
+  const step = referenceStripRows(height, n);
+  const out: [number, number][] = [];
+  if (!mask) {
+    for (let y = y0; y < y0 + rows; y += step) out.push([y, Math.min(step, y0 + rows - y)]);
+    return out;
+  }
+  const budget = step * width; // pixels of a plain strip
+  let start = -1;
+  let last = -1;
+  let load = 0;
+  for (let y = y0; y < y0 + rows; y++) {
+    const c = mask.perRow[y] ?? 0;
+    if (c === 0) continue;
+    if (start >= 0 && load + c > budget) {
+      out.push([start, last + 1 - start]);
+      start = -1;
+    }
+    if (start < 0) [start, load] = [y, 0];
+    load += c;
+    last = y;
+  }
+  if (start >= 0) out.push([start, last + 1 - start]);
+  return out;
 }
 
 /**
@@ -153,16 +221,20 @@ async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner
   const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
   if (!call) throw new Error('nothing to draw');
   const target = new RenderTarget(host.gl);
+  let mask: MaskTexture | undefined;
   const before = host.programs.pinnedBy(pinOwner);
   host.programs.pin(pinOwner, [...before, built.info]);
   try {
     target.ensure(call.width, call.height);
-    const rows = referenceStripRows(call.height, pass.n);
     const [x0, y0, cw, ch] = pass.crop ?? [0, 0, call.width, call.height];
-    if (pass.crop) target.clear();
+    if (pass.crop || pass.mask) target.clear();
+    if (pass.mask) {
+      mask = new MaskTexture(host.gl, call.width, call.height, pass.mask.bytes);
+      Object.assign(call, { mask: mask.texture, uniforms: { ...call.uniforms, u_refMasked: true } });
+    }
     let s = pass.base;
-    for (let y = y0; y < y0 + ch; y += rows) {
-      host.drawer.draw(call, target.framebuffer, [x0, y, cw, Math.min(rows, y0 + ch - y)]);
+    for (const [y, rows] of passStrips(call.width, call.height, pass.n, y0, ch, pass.mask)) {
+      host.drawer.draw(call, target.framebuffer, [x0, y, cw, rows]);
       stepProgress(++s);
       await nextFrame();
     }
@@ -170,6 +242,7 @@ async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner
   } finally {
     host.programs.pin(pinOwner, before);
     target.dispose();
+    mask?.dispose();
   }
 }
 
@@ -195,6 +268,8 @@ export interface ReferenceOptions {
   pinOwner?: object;
   /** The scene time to render at: the page's time when the reference starts (it may keep running meanwhile). */
   time: number;
+  /** Refinement levels (0 = none; with the noise estimate only, which decides where). */
+  refine: number;
 }
 
 /** Uniform overrides that hold Shadertoy's clock at `time`: every draw of one measurement sees the same instant. */
@@ -220,16 +295,87 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
     const data = await render(host, run, { mode, n, base: 0, crop: opts.crop, at }, owner);
     if (!withNoise) return { width, height, mode, n, data };
     const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop, at }, owner);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop: opts.crop, at, owner, levels: opts.refine, base: strips }, data, image);
     const db = psnr(image, data);
-    return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db) } };
+    return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db), refined } };
   } finally {
     referenceProgress.active = false; // also when a draw failed: the bar must not stay up
   }
 }
 
-/** What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise estimate, a crop. */
+/** Refinement: pixels whose noise estimate is at least this many levels (0..255, any channel) are drawn again at 2N. */
+export const REFINE_THRESHOLD = 2;
+
+/** One refinement level: the N its pixels were drawn again at, and how many. */
+export interface Refinement {
+  n: number;
+  pixels: number;
+}
+
+/**
+ * The pixels of the next refinement level: where the estimate |coarser - data| is REFINE_THRESHOLD
+ * or more, among the pixels the previous level drew (`eligible`; all at the first).
+ */
+export function refinementMask(width: number, height: number, data: Uint8Array, coarser: Uint8Array, eligible?: Uint8Array): PixelMask {
+  return pixelMask(width, height, (p) => (eligible === undefined || eligible[p] !== 0) && maxDiff(coarser, data, p) >= REFINE_THRESHOLD);
+}
+
+/** A level drawn: at its pixels the reference so far becomes the coarser image, and `fine` the reference. */
+export function applyRefinement(mask: PixelMask, data: Uint8Array, coarser: Uint8Array, fine: Uint8Array): void {
+  for (let p = 0; p < mask.bytes.length; p++) {
+    if (mask.bytes[p] === 0) continue;
+    coarser.set(data.subarray(4 * p, 4 * p + 4), 4 * p);
+    data.set(fine.subarray(4 * p, 4 * p + 4), 4 * p);
+  }
+}
+
+/**
+ * Adaptive refinement, in place: where N/2 and N disagree, the pixel is drawn again at 2N (its N
+ * image becomes the coarser one, the 2N image the reference); then at 4N where that pair still
+ * disagrees, up to `levels`. Why: a reference's error is not spread evenly. Where each ray's share
+ * of the pixel covers several cells of a tiling method (offsets, rotations and blend weights that
+ * jump within the share) or an edge, N only converges like ~1/N, and those pixels, about a tenth
+ * of the image at the horizon, hold nearly all of the error; everywhere else the shares' filters
+ * tile the pixel and N x N is already exact to a level.
+ */
+async function refine(
+  host: ReferenceHost,
+  run: ProgramRun,
+  size: { width: number; height: number },
+  o: { mode: ReferenceMode; n: number; crop?: Crop; at: Record<string, unknown>; owner: object; levels: number; base: number },
+  data: Uint8Array,
+  coarser: Uint8Array,
+): Promise<Refinement[]> {
+  const { width, height } = size;
+  const done: Refinement[] = [];
+  let eligible: Uint8Array | undefined;
+  let base = o.base;
+  for (let level = 1; level <= o.levels; level++) {
+    const mask = refinementMask(width, height, data, coarser, eligible);
+    if (mask.count === 0) break;
+    const n = o.n * 2 ** level;
+    const strips = passStrips(width, height, n, 0, height, mask).length;
+    extendProgress(strips, refiningLabel(mask.count, n));
+    const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask }, o.owner);
+    base += strips;
+    applyRefinement(mask, data, coarser, fine);
+    eligible = mask.bytes;
+    done.push({ n, pixels: mask.count });
+  }
+  return done;
+}
+
+/** The progress bar's label while a refinement level draws. */
+export const refiningLabel = (pixels: number, n: number): string => `refining ${pixels} pixels at ${n}×${n} rays`;
+
+/** The largest channel difference of two RGBA8 images at pixel p. */
+const maxDiff = (a: Uint8Array, b: Uint8Array, p: number): number =>
+  Math.max(Math.abs((a[4 * p] ?? 0) - (b[4 * p] ?? 0)), Math.abs((a[4 * p + 1] ?? 0) - (b[4 * p + 1] ?? 0)), Math.abs((a[4 * p + 2] ?? 0) - (b[4 * p + 2] ?? 0)));
+
+/** What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise estimate, a crop, refinement levels (default `refine`). */
 export interface ReferenceRequest {
   samples?: number;
+  refine?: number;
   quality?: ReferenceMode;
   noise?: boolean;
   crop?: Crop;
@@ -250,5 +396,7 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
   if (c !== undefined && !(Array.isArray(c) && c.length === 4 && inside(c))) {
     throw new Error(`lab.reference: crop must be [x, y, width, height] in whole pixels inside ${width}x${height}`);
   }
-  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time };
+  const refine = r.refine === undefined ? refineLevels(params) : Number(r.refine);
+  if (!Number.isInteger(refine) || refine < 0 || refine > 3) throw new Error('lab.reference: refine must be 0..3 (levels)');
+  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine };
 }

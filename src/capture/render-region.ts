@@ -3,10 +3,11 @@
 // image and u_tileOffset at the rectangle's corner, so each pixel sees the fragCoord, camera and
 // aspect it has in the untiled image. Time can be given per frame (offline recording).
 import type { App } from '../app/app';
-import { referenceMode, referenceParams, referenceUniforms } from '../app/reference';
+import { applyRefinement, halfN, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
 import type { Size } from '../app/url-state';
 import type { DrawCall } from '../gl/draw';
 import { DiffPass } from '../gl/diff-pass';
+import { MaskTexture } from '../gl/mask-texture';
 import { RenderTarget } from '../gl/targets';
 
 /** Pixels of the full image, GL convention: x from the left, y from the bottom. */
@@ -50,12 +51,18 @@ export class RegionRenderer {
     const c = app.compositor;
     const mode = referenceMode(app.params);
     if (mode) {
-      // the reference itself (view=noise, the page's comparison of N/2 with N, is not captured)
+      // the reference itself, refined as on the page (view=noise, the page's comparison of N/2
+      // with N, is not captured)
       const run = c.runReference(app.tech);
       const n = Math.max(1, Math.round(Number(app.params.samples ?? 8)));
-      const call = run ? app.drawCall({ ...ov, ...referenceUniforms(mode, n) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov);
-      app.drawer.draw(sized(call), fb);
-      return this.out.read();
+      const at = (k: number): DrawCall => sized(run ? app.drawCall({ ...ov, ...referenceUniforms(mode, k) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov));
+      app.drawer.draw(at(n), fb);
+      const levels = refineLevels(app.params);
+      if (!run || levels === 0) return this.out.read();
+      this.b ??= new RenderTarget(gl);
+      this.b.ensure(r.width, r.height);
+      app.drawer.draw(at(halfN(n)), this.b.framebuffer);
+      return this.refined(at, n, levels, this.out.read(), this.b.read(), r);
     }
     const info = app.programs.current?.info;
     if (!info) throw new Error('no program to draw (see the error list)');
@@ -83,6 +90,29 @@ export class RegionRenderer {
     if (x > 0) app.drawer.draw(callA, fb, [0, 0, x, r.height]);
     if (x < r.width) app.drawer.draw(callB, fb, [x, 0, r.width - x, r.height]);
     return this.out.read();
+  }
+
+  /**
+   * The reference of a region refined like lab.reference's (app/reference.ts refine): every level
+   * drawn over the region at once, into the output in place (unmasked pixels are discarded).
+   * Each pixel's decision is its own, so a tiled capture refines exactly as an untiled one.
+   */
+  private refined(at: (n: number) => DrawCall, n: number, levels: number, data: Uint8Array, coarser: Uint8Array, r: Region): Uint8Array {
+    let eligible: Uint8Array | undefined;
+    for (let level = 1; level <= levels; level++) {
+      const mask = refinementMask(r.width, r.height, data, coarser, eligible);
+      if (mask.count === 0) break;
+      const tex = new MaskTexture(this.app.drawer.gl, r.width, r.height, mask.bytes);
+      const call = at(n * 2 ** level);
+      try {
+        this.app.drawer.draw({ ...call, mask: tex.texture, uniforms: { ...call.uniforms, u_refMasked: true } }, this.out.framebuffer);
+      } finally {
+        tex.dispose();
+      }
+      applyRefinement(mask, data, coarser, this.out.read());
+      eligible = mask.bytes;
+    }
+    return data;
   }
 
   dispose(): void {

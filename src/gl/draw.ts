@@ -14,7 +14,12 @@ export interface DrawCall {
   channels: readonly (ChannelBinding | undefined)[];
   width: number;
   height: number;
+  /** A reference's refinement mask (R8, the target's size): texture unit MASK_UNIT, read as u_refMask. */
+  mask?: WebGLTexture;
 }
+
+/** The texture unit of a reference's refinement mask (the channels take 0-3). */
+export const MASK_UNIT = 4;
 
 export class Drawer {
   private readonly vao: WebGLVertexArrayObject;
@@ -40,6 +45,10 @@ export class Drawer {
       gl.bindTexture(gl.TEXTURE_2D, c?.texture ?? null);
       gl.bindSampler(unit, c?.sampler ?? null);
     });
+    if (call.mask) {
+      gl.activeTexture(gl.TEXTURE0 + MASK_UNIT);
+      gl.bindTexture(gl.TEXTURE_2D, call.mask);
+    }
     // sampler uniforms point at fixed units (twgl's setters would bind textures themselves); a
     // program keeps uniform values, so they are set once, the first time it is drawn
     if (!this.samplersSet.has(call.info.program)) {
@@ -47,6 +56,8 @@ export class Drawer {
         const loc = gl.getUniformLocation(call.info.program, `iChannel${unit}`);
         if (loc) gl.uniform1i(loc, unit);
       });
+      const mask = gl.getUniformLocation(call.info.program, 'u_refMask');
+      if (mask) gl.uniform1i(mask, MASK_UNIT);
       this.samplersSet.add(call.info.program);
     }
     twgl.setUniforms(call.info, call.uniforms);

@@ -17,6 +17,8 @@ export interface SelfAgreement {
   whole: number;
   interior: number;
   seconds: number;
+  /** The refinement levels: pixels drawn again, at what N. */
+  refined: { n: number; pixels: number }[];
 }
 
 /** Self-agreement of each technique's reference, orbit view, at the canvas size. */
@@ -29,7 +31,7 @@ export async function selfAgreement(lab: Lab, slugs: string[], n: number, params
     const t0 = performance.now();
     const r = await lab.reference({ samples: n });
     const half = r.noise?.image ?? r.data;
-    out.push({ technique: slug, n, half: r.noise?.n ?? n, whole: psnr(half, r.data), interior: regionMetrics(half, r.data, w, h, interior).psnr, seconds: (performance.now() - t0) / 1000 });
+    out.push({ technique: slug, n, half: r.noise?.n ?? n, whole: psnr(half, r.data), interior: regionMetrics(half, r.data, w, h, interior).psnr, seconds: (performance.now() - t0) / 1000, refined: r.noise?.refined ?? [] });
   }
   return out;
 }

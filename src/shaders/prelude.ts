@@ -115,15 +115,31 @@ void main() {
 export const MAIN_REFERENCE = `
 ${TILE_OFFSET}
 uniform int u_refN;
+uniform bool u_refMasked; // a refinement pass: only the pixels set in u_refMask are drawn again
+uniform sampler2D u_refMask;
 out vec4 shadertoy_out_color;
 void main() {
+    // a refinement pass draws only the masked pixels: a 2x2 quad with none runs no ray (the loop
+    // bound, not only the discard: a SIMD GPU, or SwiftShader, runs straight code for a group of
+    // pixels whether or not they were discarded), one with any runs them in all four pixels, so the
+    // implicit derivatives (dFdx) stay those of neighbouring rays, and the others are discarded
+    bool skip = false;
+    int rays = u_refN;
+    if (u_refMasked) {
+        ivec2 p = ivec2(gl_FragCoord.xy), q = p & ~1;
+        skip = texelFetch(u_refMask, p, 0).r < 0.5;
+        float any = texelFetch(u_refMask, q, 0).r + texelFetch(u_refMask, q + ivec2(1, 0), 0).r
+                  + texelFetch(u_refMask, q + ivec2(0, 1), 0).r + texelFetch(u_refMask, q + ivec2(1, 1), 0).r;
+        if (any < 0.5) rays = 0;
+    }
     vec3 acc = vec3(0.0);
-    for (int j = 0; j < u_refN; j++)
-    for (int i = 0; i < u_refN; i++) {
+    for (int j = 0; j < rays; j++)
+    for (int i = 0; i < rays; i++) {
         vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
         mainImage(color, gl_FragCoord.xy + u_tileOffset + (vec2(i, j) + 0.5) / float(u_refN) - 0.5);
         acc += color.rgb;
     }
+    if (skip) discard;
     shadertoy_out_color = vec4(acc / float(u_refN * u_refN), 1.0);
 }
 `;

@@ -1,0 +1,61 @@
+// The reference's adaptive refinement (src/app/reference.ts): which pixels a level draws again,
+// the strips it draws them in, and how a level's image replaces the reference and its estimate.
+import { describe, expect, it } from 'vitest';
+import { REFINE_THRESHOLD, applyRefinement, checkReferenceRequest, passStrips, pixelMask, referenceStripRows, refinementMask } from '../src/app/reference';
+
+const rgba = (w: number, h: number, v: number) => new Uint8Array(w * h * 4).fill(v);
+const set = (px: Uint8Array, w: number, x: number, y: number, c: number, v: number) => void (px[4 * (y * w + x) + c] = v);
+const masked = (m: { bytes: Uint8Array }) => [...m.bytes.keys()].filter((p) => m.bytes[p] !== 0);
+
+describe('reference refinement', () => {
+  it('masks the pixels whose estimate reaches the threshold in any channel, only among those the last level drew', () => {
+    const [w, h] = [8, 4];
+    const data = rgba(w, h, 50);
+    const coarser = rgba(w, h, 50);
+    set(coarser, w, 1, 0, 0, 50 + REFINE_THRESHOLD); // red at the threshold: in
+    set(coarser, w, 2, 1, 2, 50 - REFINE_THRESHOLD - 3); // blue, darker: in
+    set(coarser, w, 3, 2, 1, 50 + REFINE_THRESHOLD - 1); // below: out
+    set(coarser, w, 4, 3, 3, 0); // alpha is not colour: out
+    const first = refinementMask(w, h, data, coarser);
+    expect(masked(first)).toEqual([1, w + 2]);
+    expect(first.count).toBe(2);
+    expect([...first.perRow]).toEqual([1, 1, 0, 0]);
+    // the next level: only pixels the first drew, however much the others disagree
+    const eligible = new Uint8Array(w * h);
+    eligible[w + 2] = 255;
+    expect(masked(refinementMask(w, h, data, coarser, eligible))).toEqual([w + 2]);
+  });
+
+  it('applies a level: where drawn again, the reference so far becomes the coarser image and the finer one the reference', () => {
+    const [w, h] = [3, 1];
+    const data = new Uint8Array([10, 10, 10, 255, 20, 20, 20, 255, 30, 30, 30, 255]);
+    const coarser = new Uint8Array([11, 11, 11, 255, 25, 25, 25, 255, 33, 33, 33, 255]);
+    const fine = new Uint8Array([0, 0, 0, 255, 21, 22, 23, 255, 0, 0, 0, 255]);
+    applyRefinement(pixelMask(w, h, (p) => p === 1), data, coarser, fine);
+    expect([...data]).toEqual([10, 10, 10, 255, 21, 22, 23, 255, 30, 30, 30, 255]);
+    expect([...coarser]).toEqual([11, 11, 11, 255, 20, 20, 20, 255, 33, 33, 33, 255]);
+  });
+
+  it('draws a level in strips of about a plain strip\'s rays, skipping rows with nothing to draw', () => {
+    const [w, h, n] = [100, 200, 16];
+    const step = referenceStripRows(h, n); // rows of a plain strip at this N
+    expect(passStrips(w, h, n, 0, h).map(([, r]) => r).reduce((a, b) => a + b, 0)).toBe(h);
+    // nothing masked: nothing drawn
+    expect(passStrips(w, h, n, 0, h, pixelMask(w, h, () => false))).toEqual([]);
+    // a full band of rows 50..99: as many strips as plain ones over those rows, together covering it
+    const band = passStrips(w, h, n, 0, h, pixelMask(w, h, (p) => p >= 50 * w && p < 100 * w));
+    expect(band.length).toBe(Math.ceil(50 / step));
+    expect(band[0]?.[0]).toBe(50);
+    expect(band.map(([, r]) => r).reduce((a, b) => a + b, 0)).toBe(50);
+    // one pixel in every tenth row: few pixels, so one strip from the first such row to the last
+    expect(passStrips(w, h, n, 0, h, pixelMask(w, h, (p) => p % (10 * w) === 7))).toEqual([[0, 191]]);
+  });
+
+  it('checks the levels asked for: 0..3, the page\'s `refine` by default', () => {
+    expect(checkReferenceRequest({}, { refine: 1 }, 10, 10, 0).refine).toBe(1);
+    expect(checkReferenceRequest({ refine: 0 }, { refine: 3 }, 10, 10, 0).refine).toBe(0);
+    expect(checkReferenceRequest({}, {}, 10, 10, 0).refine).toBe(2);
+    expect(() => checkReferenceRequest({ refine: 4 }, {}, 10, 10, 0)).toThrow('refine must be 0..3');
+    expect(() => checkReferenceRequest({ refine: 1.5 }, {}, 10, 10, 0)).toThrow('refine must be 0..3');
+  });
+});
