@@ -2,6 +2,7 @@
 // alone, the divider moves without recompiling, the difference view, the reference, the GPU timer,
 // and bad input (unknown compare slug, N out of range, measuring over a compile error).
 import type { Page } from '@playwright/test';
+import { REFINE_THRESHOLD } from '../src/app/reference';
 import { psnr as psnrOf } from '../src/metrics/image-metrics';
 import { findTechnique } from '../src/techniques';
 import { SMALL, captureCanvas, expect, expectRendered, openLab, test } from './fixtures';
@@ -169,7 +170,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   test.setTimeout(300_000);
   const [w, h] = [160, 90];
   await openLab(page, `technique=tiling-hex&t=2&samples=4&size=${w}x${h}`);
-  const r = await page.evaluate(async () => {
+  const r = await page.evaluate(async (threshold) => {
     const lab = window.lab;
     if (!lab) throw new Error('no lab');
     const plain = await lab.reference({ refine: 0 });
@@ -177,13 +178,13 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     const fine = await lab.reference({ samples: 8, refine: 0, noise: false });
     const two = await lab.reference({ refine: 2 });
     const half = plain.noise?.image ?? new Uint8Array(0);
-    // the rule: a pixel is drawn again where N/2 and N differ by 2 levels or more in a channel
+    // the rule: a pixel is drawn again where N/2 and N differ by REFINE_THRESHOLD levels or more in a channel
     const diff = (a: Uint8Array, b: Uint8Array, p: number) => Math.max(...[0, 1, 2].map((c) => Math.abs((a[4 * p + c] ?? 0) - (b[4 * p + c] ?? 0))));
     let masked = 0;
     let wrong = 0;
     const px = plain.data.length / 4;
     for (let p = 0; p < px; p++) {
-      const m = diff(half, plain.data, p) >= 2;
+      const m = diff(half, plain.data, p) >= threshold;
       if (m) masked++;
       // drawn again: the 2N image, and N becomes the estimate's coarser one; elsewhere both as they were
       const [ref, coarser] = m ? [fine.data, plain.data] : [plain.data, half];
@@ -191,7 +192,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     }
     const pair = (x: { data: Uint8Array; noise?: { image: Uint8Array } }) => [Array.from(x.noise?.image ?? []), Array.from(x.data)];
     return { px, masked, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
-  });
+  }, REFINE_THRESHOLD);
   expect(r.masked, `${r.masked} of ${r.px} pixels`).toBeGreaterThan(0);
   expect(r.masked).toBeLessThan(r.px / 2); // a small part of the image: the horizon band and the edges
   expect(r.wrong, 'pixels that are not what the rule says').toBe(0);
@@ -199,7 +200,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });
   expect(r.two?.[1]?.n).toBe(16);
   expect(r.two?.[1]?.pixels ?? Infinity).toBeLessThan(r.masked); // only where N and 2N still disagree
-  // each level lowers the estimate: measured here 39.0, 43.5, 47.2 dB
+  // each level lowers the estimate: measured here 35.3, 42.4, 46.6 dB (160x90, N = 4; 5856 then 1922 pixels of 14400 refined)
   const floors = r.pairs.map(([a = [], b = []]) => psnrOf(new Uint8Array(a), new Uint8Array(b)));
   const [f0 = 0, f1 = 0, f2 = 0] = floors;
   expect(f1, `floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB`).toBeGreaterThan(f0 + 2);

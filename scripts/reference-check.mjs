@@ -1,5 +1,5 @@
 // How converged the ground-truth reference is: node scripts/reference-check.mjs [--size WxH] [--n N]
-//   [--brute N] [--techniques a,b] [--no-bias]
+//   [--brute N] [--techniques a,b] [--refine L] [--no-bias]
 // Prints, per technique, the reference at N/2 against N (orbit view; whole image and textured
 // pixels away from silhouettes), then the reference against brute force at a high count on a
 // 64x64 crop at the horizon and one on an object. Starts its own Vite dev server (as the report).
@@ -15,6 +15,7 @@ const [width, height] = arg('size', '480x270').split('x').map(Number);
 const n = Number(arg('n', '8'));
 const bruteN = Number(arg('brute', '32'));
 const only = arg('techniques', '');
+const refine = arg('refine', undefined); // refinement levels (the page's default when not given)
 
 const server = await createServer({ server: { port: 0, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'error' });
 await server.listen();
@@ -33,8 +34,10 @@ try {
   const channels = await page.evaluate(() =>
     Object.fromEntries(window.lab.techniques().map((t) => [t.slug, Object.fromEntries(t.params.filter((p) => /^ch\d$/.test(p.name)).map((p) => [p.name, p.default]))])),
   );
-  const extra = Object.fromEntries(Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}) }]));
-  console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n} (PSNR dB)`);
+  const extra = Object.fromEntries(
+    Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}), ...(refine === undefined ? {} : { refine: Number(refine) }) }]),
+  );
+  console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`} (PSNR dB)`);
   for (const s of slugs) {
     const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
     console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s; refined ${r.refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ') || 'none'})`);

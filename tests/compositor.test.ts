@@ -3,7 +3,7 @@
 // compile errors are reported.
 import { describe, expect, it } from 'vitest';
 import { Compositor, type CompositorDeps, type CompositorScene, type Target } from '../src/app/compositor';
-import { referenceProgress, referenceStripRows } from '../src/app/reference';
+import { REFINE_THRESHOLD, referenceProgress, referenceStripRows } from '../src/app/reference';
 import type { ProgramRun } from '../src/app/program-run';
 import type { DrawCall } from '../src/gl/draw';
 import type { ProgramInfo } from '../src/gl/program';
@@ -324,14 +324,16 @@ describe('Compositor', () => {
     const frames = Math.ceil(h / referenceStripRows(h, n)) + Math.ceil(h / referenceStripRows(h, n / 2));
     for (let i = 0; i < frames; i++) expect(compositor.draw()).toBe(false); // N and N/2 drawn, refinement to come
     expect(referenceProgress.label).toContain('2×2 for where to refine');
-    // what the GPU drew: N/2 and N agree except at two pixels (row 3, x 5: 3 levels; row 15, x 30: 2
-    // levels) and differ by 1 level, below the threshold, at a third
+    expect(referenceProgress.active).toBe(true); // every strip of N and N/2 drawn, and the bar stays: levels may follow
+    // what the GPU drew: N/2 and N agree except at two pixels (row 3, x 5: 3 levels, the threshold;
+    // row 15, x 30: 4 levels) and differ by 2 levels, below it, at a third
+    expect(REFINE_THRESHOLD).toBe(3);
     const px = (x: number, y: number) => 4 * (y * w + x);
     const full = new Uint8Array(w * h * 4).fill(100);
     const half = full.slice();
     half[px(5, 3)] = 103;
-    half[px(30, 15) + 2] = 98;
-    half[px(10, 10) + 1] = 101;
+    half[px(30, 15) + 2] = 96;
+    half[px(10, 10) + 1] = 102;
     images.set('target0', full);
     images.set('target1', half);
     drawn.length = 0;
@@ -346,7 +348,7 @@ describe('Compositor', () => {
     expect(level1[0]?.mask).toBe(masks[0]?.texture);
     // the N/2 image now holds N's pixels where they are drawn again: the estimate becomes |R(N) - R(2N)|
     expect(images.get('target1')?.[px(5, 3)]).toBe(100);
-    expect(images.get('target1')?.[px(10, 10) + 1]).toBe(101); // not refined: still N/2
+    expect(images.get('target1')?.[px(10, 10) + 1]).toBe(102); // not refined: still N/2
     expect(referenceProgress.label).toBe('refining 2 pixels at 8×8 rays');
     // the 2N draw changed one of them by 4 levels (still disagreeing), the other by 1 (settled)
     images.get('target0')?.set([104], px(5, 3));
@@ -360,7 +362,9 @@ describe('Compositor', () => {
     expect([...bytes2.keys()].filter((p) => bytes2[p] !== 0)).toEqual([3 * w + 5]);
     // two levels asked for: done, and it holds
     drawn.length = 0;
+    expect(referenceProgress.active).toBe(true); // between the levels too
     expect(compositor.draw()).toBe(true);
+    expect(referenceProgress.active).toBe(false);
     expect(masks[1]?.disposed).toBe(true);
     expect(drawn.map((d) => d.program)).toEqual(['blit']);
     expect(compositor.progress).toBe(1);

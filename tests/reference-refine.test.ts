@@ -57,5 +57,9 @@ describe('reference refinement', () => {
     expect(checkReferenceRequest({}, {}, 10, 10, 0).refine).toBe(2);
     expect(() => checkReferenceRequest({ refine: 4 }, {}, 10, 10, 0)).toThrow('refine must be 0..3');
     expect(() => checkReferenceRequest({ refine: 1.5 }, {}, 10, 10, 0)).toThrow('refine must be 0..3');
+    // brute force is the plain average it validates against: never refined
+    expect(checkReferenceRequest({ quality: 'brute' }, { refine: 2 }, 10, 10, 0).refine).toBe(0);
+    expect(checkReferenceRequest({}, { quality: 'brute', refine: 2 }, 10, 10, 0).refine).toBe(0);
+    expect(() => checkReferenceRequest({ quality: 'brute', refine: 1 }, {}, 10, 10, 0)).toThrow('never refined');
   });
 });

@@ -12,13 +12,13 @@ import type { DrawCallFor, ProgramRun } from './program-run';
 import {
   type PixelMask,
   applyRefinement,
+  endProgress,
   extendProgress,
   frozenAt,
   halfN,
   passStrips,
   referenceMode,
   referenceParams,
-  referenceProgress,
   referenceStripRows,
   referenceUniforms,
   refineLevels,
@@ -78,6 +78,8 @@ export class ReferenceView {
   private readonly full: Strips = { target: undefined, row: 0 };
   private readonly half: Strips = { target: undefined, row: 0 };
   private refining: Refining = { done: 0, settled: true };
+  /** The image was complete at the last frame (its bar ended then). */
+  private shownWhole = true;
   private diff: ReturnType<ReferenceViewDeps['createDiff']> | undefined;
   private key = '';
   /** The scene time the image is rendered at (every strip at the same instant). */
@@ -135,6 +137,8 @@ export class ReferenceView {
     else if (callHalf && this.half.row > 0) this.step(this.half, callHalf, h, halfN(n));
     else if (!this.refining.settled) this.refine(scene, levels, n, at, run, params);
     const complete = this.full.row === 0 && this.half.row === 0 && this.refining.settled;
+    if (complete && !this.shownWhole) endProgress(); // once: lab.reference() may have a bar of its own later
+    this.shownWhole = complete;
     this.progress = complete ? 1 : this.strip / Math.max(1, this.strips);
     if (noise && complete && this.half.target) {
       this.diff ??= this.deps.createDiff();
@@ -152,7 +156,7 @@ export class ReferenceView {
     this.dropLevel();
     this.refining = { done: 0, settled: true };
     this.key = '';
-    referenceProgress.active = false;
+    endProgress();
   }
 
   /**

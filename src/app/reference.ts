@@ -12,6 +12,13 @@
 // Why N/2 against N as the noise of the N image: with an error that shrinks at least like 1/N
 // (stratified sampling of edges and of the filter's shape), |R(N/2) - R(N)| >= |R(N) - truth|
 // wherever the convergence is monotone, so it is a conservative floor, at 1/4 of the cost.
+// Refinement (`refine` levels, reference mode only; see refine() below): where that estimate is
+// REFINE_THRESHOLD levels or more the pixel is drawn again at 2N, then at 4N where N and 2N still
+// disagree; the estimate there is the last two levels'. Unlike the footprint rule tried before
+// (below), the estimate picks only the pixels whose error is large, ~10% of a tiling method's image
+// and ~1% of triplanar's. Where the error shrinks more slowly than 1/N (tiling methods at the horizon:
+// ~N^-0.9, +5.5 dB per doubling, measured in session 14), the last pair's difference understates the
+// finer one's error by up to ~0.6 dB.
 // The rays are averaged as the encoded colours they return, and that is why the reference stays
 // ~3 levels darker than brute force at the horizon (a 64x64 crop there: 37.96 dB against a floor
 // of 49.35): the shading (decode, fog, encode) is not affine in the encoded albedo, so filtering the
@@ -61,8 +68,9 @@ export function referenceMode(params: Readonly<ParamValues>): ReferenceMode | un
   return q === 'reference' || q === 'brute' ? q : undefined;
 }
 
-/** The refinement levels a parameter set asks for (the `refine` parameter, 0..3). */
-export const refineLevels = (params: Readonly<ParamValues>): number => Math.min(3, Math.max(0, Math.round(Number(params.refine ?? 2)) || 0));
+/** The refinement levels a parameter set asks for (the `refine` parameter, 0..3); brute force is never refined. */
+export const refineLevels = (params: Readonly<ParamValues>): number =>
+  params.quality === 'brute' ? 0 : Math.min(3, Math.max(0, Math.round(Number(params.refine ?? 2)) || 0));
 
 /** N of the noise estimate's coarser reference. */
 export const halfN = (n: number): number => Math.max(1, Math.round(n / 2));
@@ -113,7 +121,11 @@ export function stepProgress(strip: number): void {
   p.strip = strip;
   const per = (performance.now() - p.startedMs) / 1000 / Math.max(1, strip);
   p.etaS = strip > 0 ? per * (p.strips - strip) : NaN;
-  if (strip >= p.strips) p.active = false;
+}
+
+/** The image is done (all its passes and refinement levels, known only at the end): the bar goes. */
+export function endProgress(): void {
+  referenceProgress.active = false;
 }
 
 export interface ReferenceNoise {
@@ -295,16 +307,16 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
     const data = await render(host, run, { mode, n, base: 0, crop: opts.crop, at }, owner);
     if (!withNoise) return { width, height, mode, n, data };
     const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop, at }, owner);
-    const refined = await refine(host, run, { width, height }, { mode, n, crop: opts.crop, at, owner, levels: opts.refine, base: strips }, data, image);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop: opts.crop, at, owner, levels: mode === 'brute' ? 0 : opts.refine, base: strips }, data, image);
     const db = psnr(image, data);
     return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db), refined } };
   } finally {
-    referenceProgress.active = false; // also when a draw failed: the bar must not stay up
+    endProgress(); // also when a draw failed: the bar must not stay up
   }
 }
 
 /** Refinement: pixels whose noise estimate is at least this many levels (0..255, any channel) are drawn again at 2N. */
-export const REFINE_THRESHOLD = 2;
+export const REFINE_THRESHOLD = 3;
 
 /** One refinement level: the N its pixels were drawn again at, and how many. */
 export interface Refinement {
@@ -396,7 +408,8 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
   if (c !== undefined && !(Array.isArray(c) && c.length === 4 && inside(c))) {
     throw new Error(`lab.reference: crop must be [x, y, width, height] in whole pixels inside ${width}x${height}`);
   }
-  const refine = r.refine === undefined ? refineLevels(params) : Number(r.refine);
+  const refine = r.refine === undefined ? refineLevels({ ...params, quality: mode }) : Number(r.refine);
   if (!Number.isInteger(refine) || refine < 0 || refine > 3) throw new Error('lab.reference: refine must be 0..3 (levels)');
+  if (mode === 'brute' && refine > 0 && r.refine !== undefined) throw new Error('lab.reference: brute force is never refined (refine: 0)');
   return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine };
 }

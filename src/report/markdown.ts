@@ -7,6 +7,7 @@ import { repetitionSection } from './markdown-repetition';
 import { type ReportData, VIEWS } from './types';
 // @ts-expect-error: plain ES module shared with the GPU report script, no type declarations
 import { END, START } from '../../scripts/gpu/gpu-section.mjs';
+import { REFINE_THRESHOLD } from '../app/reference';
 
 function header(d: ReportData): string[] {
   const o = d.options;
@@ -28,6 +29,10 @@ function header(d: ReportData): string[] {
   ];
 }
 
+/** "refined: 1705 px at 16×16, 182 px at 32×32" or "nothing to refine". */
+const refinedText = (levels: readonly { n: number; pixels: number }[]): string =>
+  levels.length === 0 ? 'nothing refined' : `refined: ${levels.map((l) => `${l.pixels} px at ${l.n}×${l.n}`).join(', ')}`;
+
 function method(d: ReportData): string[] {
   const c = d.referenceConvergence;
   return [
@@ -48,13 +53,15 @@ function method(d: ReportData): string[] {
       'pixel (`textureGrad` with the analytic footprint divided by N, trilinear, the highest anisotropy): the shares tile the pixel, so N only ' +
       'has to resolve edges and the filter\'s shape, not the hundreds of texels a horizon pixel covers. Deliberately imperfect paths take their ' +
       'correct form there (`texture()` lookups and hardware or quad footprints become the analytic `textureGrad`), so variants of one technique ' +
-      'share one reference. `quality=brute` keeps the former mode, every fetch at the finest mip level. Convergence, triplanar, orbit view, ' +
-      `${c.half}×${c.half} against ${c.n}×${c.n} rays: reference PSNR ${db(c.psnr)} dB (away from silhouettes ${db(c.interiorPsnr)} dB) / SSIM ` +
-      `${f4(c.ssim)}, ${c.seconds.toFixed(0)} s for both; brute force ${db(c.brute.psnr)} dB (${db(c.brute.interiorPsnr)} dB) / SSIM ` +
+      'share one reference. Then it **refines** (`refine` levels, 2 by default): a pixel where the reference at N/2 and at N differ by ' +
+      `${REFINE_THRESHOLD} levels or more in a channel is drawn again at 2N, and at 4N where N and 2N still do; its estimate is then the last two ` +
+      'levels\' (`src/app/reference.ts`). `quality=brute` keeps the former mode, every fetch at the finest mip level, never refined. Convergence, triplanar, orbit view, ' +
+      `${c.half}×${c.half} against ${c.n}×${c.n} rays (${refinedText(c.refined)}): reference PSNR ${db(c.psnr)} dB (away from silhouettes ${db(c.interiorPsnr)} dB) / SSIM ` +
+      `${f4(c.ssim)}, ${c.seconds.toFixed(0)} s for all; brute force ${db(c.brute.psnr)} dB (${db(c.brute.interiorPsnr)} dB) / SSIM ` +
       `${f4(c.brute.ssim)}, ${c.brute.seconds.toFixed(0)} s.`,
     '- **Noise floor and "resolved".** Every figure against a reference carries that reference\'s *floor*: the same metric of the reference at ' +
-      'N/2 against the one at N over the same pixels, a conservative estimate of the reference\'s own error wherever it shrinks at least like ' +
-      '1/N. Over one set of pixels RMSE is a norm, so the measured error m of a technique lies within ± f (the floor\'s RMSE) of its true error: ' +
+      'N/2 against the one at N over the same pixels (where refined, the last two levels), a conservative estimate of the reference\'s own error ' +
+      'wherever it shrinks at least like 1/N. Over one set of pixels RMSE is a norm, so the measured error m of a technique lies within ± f (the floor\'s RMSE) of its true error: ' +
       'an error is *resolved* when m ≥ 2 f, and a verdict that ranks two techniques by their error against the reference stands only when their ' +
       'RMSEs differ by more than the sum of their floors; otherwise it says **not resolved**. Figures of one image against another (biplanar ' +
       'against triplanar) involve no reference and have no floor. Where the reference does NOT shrink like 1/N the floor is too small: ' +

@@ -49,6 +49,6 @@ export async function convergence(lab: Lab, n: number): Promise<ReportData['refe
   };
   const { r, ...ref } = await agree('reference');
   const { r: _brute, ...brute } = await agree('brute');
-  return { n, half: r.noise?.n ?? n, ...ref, brute, png: pngDataUrl(r.data, w, h) };
+  return { n, half: r.noise?.n ?? n, ...ref, refined: r.noise?.refined ?? [], brute, png: pngDataUrl(r.data, w, h) };
 }
 export { repetition } from './page-repetition';

@@ -245,6 +245,8 @@ export interface ReportData {
     ssim: number;
     interiorPsnr: number;
     seconds: number;
+    /** The reference's refinement levels: pixels drawn again, at what N (empty: none needed, or refine=0). */
+    refined: { n: number; pixels: number }[];
     brute: { psnr: number; ssim: number; interiorPsnr: number; seconds: number };
   };
   blend: BlendRow[];
