@@ -2,6 +2,7 @@
 // alone, the divider moves without recompiling, the difference view, the reference, the GPU timer,
 // and bad input (unknown compare slug, N out of range, measuring over a compile error).
 import type { Page } from '@playwright/test';
+import { PNG } from 'pngjs';
 import { REFINE_THRESHOLD } from '../src/app/reference';
 import { psnr as psnrOf } from '../src/metrics/image-metrics';
 import { findTechnique } from '../src/techniques';
@@ -213,6 +214,20 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   await expect(bar).toBeHidden({ timeout: 120_000 });
   const shown = await captureCanvas(page);
   expect(same(shown, r.twoData), 'page reference vs lab.reference, refine 2').toBe(0);
+  // and a PNG of it, in one draw and in tiles of 64 (each refines its own pixels alike)
+  const pngs = await page.evaluate(async () => {
+    const lab = window.lab;
+    if (!lab) throw new Error('no lab');
+    const b64 = async (b: Blob) => Buffer64(new Uint8Array(await b.arrayBuffer()));
+    const Buffer64 = (u: Uint8Array) => btoa(Array.from(u, (c) => String.fromCharCode(c)).join(''));
+    return [await b64(await lab.screenshot()), await b64(await lab.screenshot({ tile: 64 }))];
+  });
+  for (const [i, b] of pngs.entries()) {
+    const png = PNG.sync.read(Buffer.from(b, 'base64'));
+    let differ = 0;
+    for (let y = 0; y < h; y++) for (let x = 0; x < w * 4; x++) if (png.data[y * w * 4 + x] !== r.twoData[(h - 1 - y) * w * 4 + x]) differ++;
+    expect(differ, `bytes of the ${i === 0 ? 'one-draw' : 'tiled'} PNG that differ from lab.reference`).toBe(0);
+  }
   expect(consoleErrors).toEqual([]);
 });
 
