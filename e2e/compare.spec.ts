@@ -178,6 +178,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     const one = await lab.reference({ refine: 1 });
     const fine = await lab.reference({ samples: 8, refine: 0, noise: false });
     const two = await lab.reference({ refine: 2 });
+    const quiet = await lab.reference({ noise: false }); // the page's default, refine 2: refined all the same
     const half = plain.noise?.image ?? new Uint8Array(0);
     // the rule: a pixel is drawn again where N/2 and N differ by REFINE_THRESHOLD levels or more in a channel
     const diff = (a: Uint8Array, b: Uint8Array, p: number) => Math.max(...[0, 1, 2].map((c) => Math.abs((a[4 * p + c] ?? 0) - (b[4 * p + c] ?? 0))));
@@ -192,11 +193,13 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
       if (diff(one.data, ref, p) !== 0 || diff(one.noise?.image ?? new Uint8Array(0), coarser, p) !== 0) wrong++;
     }
     const pair = (x: { data: Uint8Array; noise?: { image: Uint8Array } }) => [Array.from(x.noise?.image ?? []), Array.from(x.data)];
-    return { px, masked, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
+    const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === two.data[i]);
+    return { quietSame, px, masked, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
   }, REFINE_THRESHOLD);
   expect(r.masked, `${r.masked} of ${r.px} pixels`).toBeGreaterThan(0);
   expect(r.masked).toBeLessThan(r.px / 2); // a small part of the image: the horizon band and the edges
   expect(r.wrong, 'pixels that are not what the rule says').toBe(0);
+  expect(r.quietSame, 'lab.reference({ noise: false }) is the refined image, without its estimate').toBe(true);
   expect(r.one).toEqual([{ n: 8, pixels: r.masked }]);
   expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });
   expect(r.two?.[1]?.n).toBe(16);

@@ -383,7 +383,7 @@ try {
       await page.goto(`${base}?technique=${slug}&size=480x270&gui=0&t=2&samples=8`);
       await page.evaluate(() => window.lab.ready);
       const modes = slug === 'triplanar'
-        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' } }
+        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false, refine: 0 }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' } }
         : { 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' } };
       const took = Object.fromEntries(Object.keys(modes).map((k) => [k, []]));
       for (let i = 0; i < REF_RUNS; i++) {

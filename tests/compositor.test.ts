@@ -372,6 +372,15 @@ describe('Compositor', () => {
     expect(compositor.draw()).toBe(true);
   });
 
+  it('an image done in its first frame still ends its bar (N = 2: one strip, no N/2 pass)', () => {
+    const { compositor, drawn } = setup({ params: { quality: 'reference', samples: 2, refine: 0 }, height: 100 });
+    expect(referenceStripRows(100, 2)).toBeGreaterThanOrEqual(100);
+    expect(compositor.draw()).toBe(true);
+    expect(referenceProgress.active).toBe(false);
+    // the plain image under the strip never draws masked, whichever program it is
+    expect(drawn[0]?.uniforms.u_refMasked).toBe(false);
+  });
+
   it('falls back to the plain image when the reference does not compile', () => {
     const { compositor, drawn } = setup({ params: { quality: 'reference' }, compileErrors: { 'triplanar:ref': [{ file: 'x', line: 1, message: 'bad' }] } });
     expect(compositor.draw()).toBe(true);

@@ -1,7 +1,20 @@
 // The reference's adaptive refinement (src/app/reference.ts): which pixels a level draws again,
 // the strips it draws them in, and how a level's image replaces the reference and its estimate.
 import { describe, expect, it } from 'vitest';
-import { REFINE_THRESHOLD, applyRefinement, checkReferenceRequest, passStrips, pixelMask, referenceStripRows, refinementMask } from '../src/app/reference';
+import {
+  REFINE_THRESHOLD,
+  applyRefinement,
+  checkReferenceRequest,
+  endProgress,
+  extendProgress,
+  passStrips,
+  pixelMask,
+  referenceProgress,
+  referenceStripRows,
+  refinementMask,
+  startProgress,
+  stepProgress,
+} from '../src/app/reference';
 
 const rgba = (w: number, h: number, v: number) => new Uint8Array(w * h * 4).fill(v);
 const set = (px: Uint8Array, w: number, x: number, y: number, c: number, v: number) => void (px[4 * (y * w + x) + c] = v);
@@ -61,5 +74,21 @@ describe('reference refinement', () => {
     expect(checkReferenceRequest({ quality: 'brute' }, { refine: 2 }, 10, 10, 0).refine).toBe(0);
     expect(checkReferenceRequest({}, { quality: 'brute', refine: 2 }, 10, 10, 0).refine).toBe(0);
     expect(() => checkReferenceRequest({ quality: 'brute', refine: 1 }, {}, 10, 10, 0)).toThrow('never refined');
+  });
+
+  it('the bar is its last starter\'s: another render\'s steps, levels and end leave it alone', () => {
+    const page = {};
+    const lab = {};
+    startProgress('the page', 10, page);
+    startProgress('lab.reference', 4, lab); // lab.reference() starts while the page's view draws on
+    stepProgress(7, page);
+    extendProgress(5, 'refining (page)', page);
+    endProgress(page);
+    expect(referenceProgress).toMatchObject({ active: true, label: 'lab.reference', strip: 0, strips: 4 });
+    stepProgress(2, lab);
+    extendProgress(3, 'refining 9 pixels at 16×16 rays', lab);
+    expect(referenceProgress).toMatchObject({ active: true, label: 'refining 9 pixels at 16×16 rays', strip: 2, strips: 7 });
+    endProgress(lab);
+    expect(referenceProgress.active).toBe(false);
   });
 });

@@ -74,6 +74,8 @@ export interface Lab {
    * (N = `samples`), each filtering its own share of the pixel (`quality` reference, the default) or
    * every fetch at the finest mip (`brute`); with its noise estimate (the same at N/2 against N, per
    * pixel and over the image) unless `noise: false`. `crop` [x, y, w, h] (GL rows) draws that region only.
+   * `refine` (default the page's, 2) levels draw again at 2N, 4N the pixels where N/2 and N disagree
+   * (`noise.refined` says how many, at which N); with `noise: false` too, so the image is the page's.
    */
   reference(opts?: ReferenceRequest): Promise<ReferenceImage>;
   /** Edit a shader file from the console (kept like a browser edit); resolves after the next frame. */

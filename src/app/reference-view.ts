@@ -119,7 +119,8 @@ export class ReferenceView {
     const resized = this.full.target.ensure(w, h);
     if (withHalf) (this.half.target ??= this.deps.createTarget()).ensure(w, h);
     if (resized || restart) {
-      const plain = drawCall(at, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
+      // u_refMasked: a program keeps its uniforms, and this may be the reference program itself
+      const plain = drawCall({ ...at, u_refMasked: false }, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
       if (!plain) return true;
       this.key = key;
       this.at = Number(at.iTime);
@@ -131,13 +132,14 @@ export class ReferenceView {
       drawer.draw(plain, this.full.target.framebuffer); // the plain image until the strips cover it
       this.strips = Math.ceil(h / referenceStripRows(h, n)) + (withHalf ? Math.ceil(h / referenceStripRows(h, halfN(n))) : 0);
       const half = withHalf ? ` + ${halfN(n)}×${halfN(n)} for ${noise ? 'the noise view' : 'where to refine'}` : '';
-      startProgress(`${mode}, ${n}×${n} rays${half}${scene.paused ? '' : ` at t = ${scene.time.toFixed(2)} s (time runs on; pause to follow it)`}`, this.strips);
+      startProgress(`${mode}, ${n}×${n} rays${half}${scene.paused ? '' : ` at t = ${scene.time.toFixed(2)} s (time runs on; pause to follow it)`}`, this.strips, this);
+      this.shownWhole = false; // even an image done in this one frame ends its bar below
     }
     if (this.full.row > 0) this.step(this.full, call, h, n);
     else if (callHalf && this.half.row > 0) this.step(this.half, callHalf, h, halfN(n));
     else if (!this.refining.settled) this.refine(scene, levels, n, at, run, params);
     const complete = this.full.row === 0 && this.half.row === 0 && this.refining.settled;
-    if (complete && !this.shownWhole) endProgress(); // once: lab.reference() may have a bar of its own later
+    if (complete && !this.shownWhole) endProgress(this);
     this.shownWhole = complete;
     this.progress = complete ? 1 : this.strip / Math.max(1, this.strips);
     if (noise && complete && this.half.target) {
@@ -156,7 +158,7 @@ export class ReferenceView {
     this.dropLevel();
     this.refining = { done: 0, settled: true };
     this.key = '';
-    endProgress();
+    endProgress(this);
   }
 
   /**
@@ -179,13 +181,13 @@ export class ReferenceView {
       const strips = passStrips(scene.width, scene.height, fine, 0, scene.height, mask);
       r.level = { n: fine, mask, texture: this.deps.createMask(scene.width, scene.height, mask.bytes), strips, next: 0 };
       this.strips += strips.length;
-      extendProgress(strips.length, refiningLabel(mask.count, fine));
+      extendProgress(strips.length, refiningLabel(mask.count, fine), this);
     }
     const l = r.level;
     const call = this.deps.drawCall({ ...at, ...referenceUniforms(referenceMode(scene.params) ?? 'reference', l.n), u_refMasked: true }, { ...run, params });
     const [y, rows] = l.strips[l.next] ?? [0, 0];
     if (call && rows > 0) this.deps.drawer.draw({ ...call, mask: l.texture.texture }, full.framebuffer, [0, y, call.width, rows]);
-    stepProgress(++this.strip);
+    stepProgress(++this.strip, this);
     if (++l.next < l.strips.length) return;
     r.eligible = l.mask.bytes;
     r.done++;
@@ -202,6 +204,6 @@ export class ReferenceView {
     const y = Math.max(0, s.row - referenceStripRows(h, n));
     this.deps.drawer.draw(call, s.target.framebuffer, [0, y, call.width, s.row - y]);
     s.row = y;
-    stepProgress(++this.strip);
+    stepProgress(++this.strip, this);
   }
 }

@@ -105,27 +105,37 @@ export interface ReferenceProgress {
 /** Shared by the page's progressive view and lab.reference(): the progress bar reads it. */
 export const referenceProgress: ReferenceProgress = { active: false, label: '', strip: 0, strips: 0, startedMs: 0, etaS: NaN };
 
-export function startProgress(label: string, strips: number): void {
+/**
+ * Who the bar is about: the last render that started one. The others' steps, levels and ends leave
+ * it alone (the page's view keeps drawing while a lab.reference() runs, and the other way round).
+ */
+let barOwner: object | undefined;
+
+export function startProgress(label: string, strips: number, owner: object): void {
+  barOwner = owner;
   Object.assign(referenceProgress, { active: true, label, strip: 0, strips, startedMs: performance.now(), etaS: NaN });
 }
 
 /** More strips than the bar was started with (a refinement level, known only once the estimate is). */
-export function extendProgress(strips: number, label: string): void {
+export function extendProgress(strips: number, label: string, owner: object): void {
+  if (owner !== barOwner) return;
   referenceProgress.strips += strips;
   referenceProgress.label = label;
-  referenceProgress.active = true;
 }
 
-export function stepProgress(strip: number): void {
+export function stepProgress(strip: number, owner: object): void {
+  if (owner !== barOwner) return;
   const p = referenceProgress;
   p.strip = strip;
   const per = (performance.now() - p.startedMs) / 1000 / Math.max(1, strip);
   p.etaS = strip > 0 ? per * (p.strips - strip) : NaN;
 }
 
-/** The image is done (all its passes and refinement levels, known only at the end): the bar goes. */
-export function endProgress(): void {
+/** The image is done (all its passes and refinement levels, known only at the end): its bar goes. */
+export function endProgress(owner: object): void {
+  if (owner !== barOwner) return;
   referenceProgress.active = false;
+  barOwner = undefined;
 }
 
 export interface ReferenceNoise {
@@ -167,6 +177,8 @@ interface Pass {
   at: Record<string, unknown>;
   /** A refinement pass: only these pixels are drawn. */
   mask?: PixelMask;
+  /** The progress bar's owner token for this reference. */
+  bar: object;
 }
 
 /** Pixels of an image to draw again: 1 byte each (0 or 255, bottom-up rows), and how many per row. */
@@ -247,7 +259,7 @@ async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner
     let s = pass.base;
     for (const [y, rows] of passStrips(call.width, call.height, pass.n, y0, ch, pass.mask)) {
       host.drawer.draw(call, target.framebuffer, [x0, y, cw, rows]);
-      stepProgress(++s);
+      stepProgress(++s, pass.bar);
       await nextFrame();
     }
     return target.read();
@@ -273,7 +285,7 @@ const rmseOf = (db: number): number => (Number.isFinite(db) ? 255 / 10 ** (db / 
 export interface ReferenceOptions {
   n: number;
   mode?: ReferenceMode;
-  /** Also render at N/2 and return the difference (default true). */
+  /** Also return the N/2 image and the difference (default true); without it the image is still refined (N/2 is drawn for that). */
   noise?: boolean;
   crop?: Crop;
   /** Who pins the reference programs while they draw (a measurement passes its own owner). */
@@ -295,23 +307,29 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
   const n = Math.max(1, Math.round(opts.n));
   const { width, height } = size;
   const withNoise = opts.noise !== false;
+  const levels = mode === 'brute' ? 0 : opts.refine;
+  // refinement needs the N/2 image to decide where: it is drawn for it even without `noise`, so
+  // the image is the page's and the PNG's whatever is asked for
+  const withHalf = withNoise || levels > 0;
   const h = halfN(n);
   const owner = opts.pinOwner ?? {};
+  const bar = {};
   const first = stripCount(height, n, opts.crop);
-  const strips = first + (withNoise ? stripCount(height, h, opts.crop) : 0);
-  startProgress(`${mode} of ${run.tech.slug}, ${n}×${n} rays${withNoise ? ` + ${h}×${h} for its noise` : ''}`, strips);
+  const strips = first + (withHalf ? stripCount(height, h, opts.crop) : 0);
+  startProgress(`${mode} of ${run.tech.slug}, ${n}×${n} rays${withHalf ? ` + ${h}×${h} for its ${withNoise ? 'noise' : 'refinement'}` : ''}`, strips, bar);
   try {
     // with time running the page's clock moves on between strips: both passes render the instant
     // the reference started at, or N/2 against N would measure the sun's motion, not the noise
     const at = frozenAt(opts.time);
-    const data = await render(host, run, { mode, n, base: 0, crop: opts.crop, at }, owner);
+    const data = await render(host, run, { mode, n, base: 0, crop: opts.crop, at, bar }, owner);
+    if (!withHalf) return { width, height, mode, n, data };
+    const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop, at, bar }, owner);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop: opts.crop, at, owner, bar, levels, base: strips }, data, image);
     if (!withNoise) return { width, height, mode, n, data };
-    const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop, at }, owner);
-    const refined = await refine(host, run, { width, height }, { mode, n, crop: opts.crop, at, owner, levels: mode === 'brute' ? 0 : opts.refine, base: strips }, data, image);
     const db = psnr(image, data);
     return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db), refined } };
   } finally {
-    endProgress(); // also when a draw failed: the bar must not stay up
+    endProgress(bar); // also when a draw failed: the bar must not stay up
   }
 }
 
@@ -354,7 +372,7 @@ async function refine(
   host: ReferenceHost,
   run: ProgramRun,
   size: { width: number; height: number },
-  o: { mode: ReferenceMode; n: number; crop?: Crop; at: Record<string, unknown>; owner: object; levels: number; base: number },
+  o: { mode: ReferenceMode; n: number; crop?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number },
   data: Uint8Array,
   coarser: Uint8Array,
 ): Promise<Refinement[]> {
@@ -367,8 +385,8 @@ async function refine(
     if (mask.count === 0) break;
     const n = o.n * 2 ** level;
     const strips = passStrips(width, height, n, 0, height, mask).length;
-    extendProgress(strips, refiningLabel(mask.count, n));
-    const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask }, o.owner);
+    extendProgress(strips, refiningLabel(mask.count, n), o.bar);
+    const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar }, o.owner);
     base += strips;
     applyRefinement(mask, data, coarser, fine);
     eligible = mask.bytes;

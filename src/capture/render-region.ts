@@ -3,7 +3,7 @@
 // image and u_tileOffset at the rectangle's corner, so each pixel sees the fragCoord, camera and
 // aspect it has in the untiled image. Time can be given per frame (offline recording).
 import type { App } from '../app/app';
-import { applyRefinement, halfN, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
+import { applyRefinement, halfN, passStrips, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
 import type { Size } from '../app/url-state';
 import type { DrawCall } from '../gl/draw';
 import { DiffPass } from '../gl/diff-pass';
@@ -103,9 +103,14 @@ export class RegionRenderer {
       const mask = refinementMask(r.width, r.height, data, coarser, eligible);
       if (mask.count === 0) break;
       const tex = new MaskTexture(this.app.drawer.gl, r.width, r.height, mask.bytes);
-      const call = at(n * 2 ** level);
+      const fine = n * 2 ** level;
+      const call = at(fine);
       try {
-        this.app.drawer.draw({ ...call, mask: tex.texture, uniforms: { ...call.uniforms, u_refMasked: true } }, this.out.framebuffer);
+        // in strips of a plain strip's rays, each submitted alone: no one draw runs for long
+        for (const [y, rows] of passStrips(r.width, r.height, fine, 0, r.height, mask)) {
+          this.app.drawer.draw({ ...call, mask: tex.texture, uniforms: { ...call.uniforms, u_refMasked: true } }, this.out.framebuffer, [0, y, r.width, rows]);
+          this.app.drawer.submit();
+        }
       } finally {
         tex.dispose();
       }

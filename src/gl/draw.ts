@@ -77,6 +77,11 @@ export class Drawer {
     this.gl.flush();
   }
 
+  /** Submit what was drawn: long work in several submissions, so none runs long enough for a GPU watchdog. */
+  submit(): void {
+    this.gl.flush();
+  }
+
   /** The canvas's current pixels (rows bottom-up). */
   readCanvas(width: number, height: number): Uint8Array {
     this.gl.bindFramebuffer(this.gl.FRAMEBUFFER, null);
