@@ -11,6 +11,7 @@ import type { Target } from './offscreen-target';
 import type { DrawCallFor, ProgramRun } from './program-run';
 import {
   type PixelMask,
+  type ReferenceMode,
   applyRefinement,
   endProgress,
   extendProgress,
@@ -137,7 +138,7 @@ export class ReferenceView {
     }
     if (this.full.row > 0) this.step(this.full, call, h, n);
     else if (callHalf && this.half.row > 0) this.step(this.half, callHalf, h, halfN(n));
-    else if (!this.refining.settled) this.refine(scene, levels, n, at, run, params);
+    else if (!this.refining.settled) this.refine(scene, mode, levels, n, at, run, params);
     const complete = this.full.row === 0 && this.half.row === 0 && this.refining.settled;
     if (complete && !this.shownWhole) endProgress(this);
     this.shownWhole = complete;
@@ -165,7 +166,7 @@ export class ReferenceView {
    * One refinement strip a frame: at a level's start its mask (from both images read back), the
    * N/2 image takes the N one's pixels there; then its strips draw those pixels again, in place.
    */
-  private refine(scene: ReferenceScene, levels: number, n: number, at: Record<string, unknown>, run: ProgramRun | undefined, params: ParamValues): void {
+  private refine(scene: ReferenceScene, mode: ReferenceMode, levels: number, n: number, at: Record<string, unknown>, run: ProgramRun | undefined, params: ParamValues): void {
     const r = this.refining;
     const full = this.full.target;
     const half = this.half.target;
@@ -184,7 +185,7 @@ export class ReferenceView {
       extendProgress(strips.length, refiningLabel(mask.count, fine), this);
     }
     const l = r.level;
-    const call = this.deps.drawCall({ ...at, ...referenceUniforms(referenceMode(scene.params) ?? 'reference', l.n), u_refMasked: true }, { ...run, params });
+    const call = this.deps.drawCall({ ...at, ...referenceUniforms(mode, l.n, true) }, { ...run, params });
     const [y, rows] = l.strips[l.next] ?? [0, 0];
     if (call && rows > 0) this.deps.drawer.draw({ ...call, mask: l.texture.texture }, full.framebuffer, [0, y, call.width, rows]);
     stepProgress(++this.strip, this);

@@ -38,6 +38,7 @@ import { MaskTexture } from '../gl/mask-texture';
 import { RenderTarget } from '../gl/targets';
 import { nextFrame } from '../gl/timer';
 import { psnr } from '../metrics/image-metrics';
+import { refine as refineParam } from '../scene-params';
 import type { ParamValues } from '../params';
 import { viewNeedsInstrument } from '../shaders/prelude';
 import type { DrawCallFor, ProgramRun } from './program-run';
@@ -70,14 +71,14 @@ export function referenceMode(params: Readonly<ParamValues>): ReferenceMode | un
 
 /** The refinement levels a parameter set asks for (the `refine` parameter, 0..3); brute force is never refined. */
 export const refineLevels = (params: Readonly<ParamValues>): number =>
-  params.quality === 'brute' ? 0 : Math.min(3, Math.max(0, Math.round(Number(params.refine ?? 2)) || 0));
+  params.quality === 'brute' ? 0 : Math.min(refineParam.max, Math.max(0, Math.round(Number(params.refine ?? refineParam.default)) || 0));
 
 /** N of the noise estimate's coarser reference. */
 export const halfN = (n: number): number => Math.max(1, Math.round(n / 2));
 
-/** Uniforms of a reference draw at N x N rays. */
-export function referenceUniforms(mode: ReferenceMode, n: number): Record<string, number | boolean> {
-  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: false };
+/** Uniforms of a reference draw at N x N rays; `masked`: a refinement pass, only the pixels of its mask. */
+export function referenceUniforms(mode: ReferenceMode, n: number, masked = false): Record<string, number | boolean> {
+  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: masked };
 }
 
 /** The parameters a reference draws with: the shaded image, and for `reference` the best sampler. */
@@ -242,7 +243,7 @@ export function passStrips(width: number, height: number, n: number, y0: number,
 async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner: object): Promise<Uint8Array> {
   const built = compileReference(host, run.tech, run.params.view);
   if (!built.info) throw new Error(`the reference of ${run.tech.slug} does not compile`);
-  const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
+  const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n, pass.mask !== undefined) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
   if (!call) throw new Error('nothing to draw');
   const target = new RenderTarget(host.gl);
   let mask: MaskTexture | undefined;
@@ -254,7 +255,7 @@ async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner
     if (pass.crop || pass.mask) target.clear();
     if (pass.mask) {
       mask = new MaskTexture(host.gl, call.width, call.height, pass.mask.bytes);
-      Object.assign(call, { mask: mask.texture, uniforms: { ...call.uniforms, u_refMasked: true } });
+      call.mask = mask.texture;
     }
     let s = pass.base;
     for (const [y, rows] of passStrips(call.width, call.height, pass.n, y0, ch, pass.mask)) {
@@ -292,7 +293,7 @@ export interface ReferenceOptions {
   pinOwner?: object;
   /** The scene time to render at: the page's time when the reference starts (it may keep running meanwhile). */
   time: number;
-  /** Refinement levels (0 = none; with the noise estimate only, which decides where). */
+  /** Refinement levels (0 = none); N/2 is drawn for them also without `noise`. */
   refine: number;
 }
 

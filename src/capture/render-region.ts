@@ -55,7 +55,8 @@ export class RegionRenderer {
       // with N, is not captured)
       const run = c.runReference(app.tech);
       const n = Math.max(1, Math.round(Number(app.params.samples ?? 8)));
-      const at = (k: number): DrawCall => sized(run ? app.drawCall({ ...ov, ...referenceUniforms(mode, k) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov));
+      const at = (k: number, masked = false): DrawCall =>
+        sized(run ? app.drawCall({ ...ov, ...referenceUniforms(mode, k, masked) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov));
       app.drawer.draw(at(n), fb);
       const levels = refineLevels(app.params);
       if (!run || levels === 0) return this.out.read();
@@ -97,18 +98,18 @@ export class RegionRenderer {
    * drawn over the region at once, into the output in place (unmasked pixels are discarded).
    * Each pixel's decision is its own, so a tiled capture refines exactly as an untiled one.
    */
-  private refined(at: (n: number) => DrawCall, n: number, levels: number, data: Uint8Array, coarser: Uint8Array, r: Region): Uint8Array {
+  private refined(at: (n: number, masked: boolean) => DrawCall, n: number, levels: number, data: Uint8Array, coarser: Uint8Array, r: Region): Uint8Array {
     let eligible: Uint8Array | undefined;
     for (let level = 1; level <= levels; level++) {
       const mask = refinementMask(r.width, r.height, data, coarser, eligible);
       if (mask.count === 0) break;
       const tex = new MaskTexture(this.app.drawer.gl, r.width, r.height, mask.bytes);
       const fine = n * 2 ** level;
-      const call = at(fine);
+      const call = { ...at(fine, true), mask: tex.texture };
       try {
         // in strips of a plain strip's rays, each submitted alone: no one draw runs for long
         for (const [y, rows] of passStrips(r.width, r.height, fine, 0, r.height, mask)) {
-          this.app.drawer.draw({ ...call, mask: tex.texture, uniforms: { ...call.uniforms, u_refMasked: true } }, this.out.framebuffer, [0, y, r.width, rows]);
+          this.app.drawer.draw(call, this.out.framebuffer, [0, y, r.width, rows]);
           this.app.drawer.submit();
         }
       } finally {
