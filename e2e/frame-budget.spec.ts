@@ -121,21 +121,22 @@ test('a saved shader shows its first frame whole (strips of FIRST_FRAME_STRIP_MS
       [FILE, text] as const,
     );
   // per program version, the strips of its first whole frame (frameStats().strips as it is shown)
+  // and the frame cost they were laid out for
   await page.evaluate(() => {
-    const w = window as unknown as { __firstStrips: [number, number][] };
+    const w = window as unknown as { __firstStrips: [number, number, number][] };
     w.__firstStrips = [];
     let last = window.lab?.frameStats().shownVersion ?? -1;
     const tick = (): void => {
       const s = window.lab?.frameStats();
       if (s && s.shownVersion !== last) {
         last = s.shownVersion;
-        w.__firstStrips.push([s.shownVersion, s.strips]);
+        w.__firstStrips.push([s.shownVersion, s.strips, s.stripsForMs]);
       }
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
   });
-  const firstStrips = () => page.evaluate(() => (window as unknown as { __firstStrips: [number, number][] }).__firstStrips);
+  const firstStrips = () => page.evaluate(() => (window as unknown as { __firstStrips: [number, number, number][] }).__firstStrips);
   await save(heavy());
   // the heavy program idles in strips: the frame cost it learned says so
   await expect.poll(() => page.evaluate(() => window.lab?.frameStats().strips ?? 1), { timeout: 60_000 }).toBeGreaterThan(1);
@@ -146,9 +147,17 @@ test('a saved shader shows its first frame whole (strips of FIRST_FRAME_STRIP_MS
   await save(heavy().replace('fragColor = ', 'fragColor = 0.99 * '));
   await expect.poll(async () => (await firstStrips()).some(([version]) => version > v), { timeout: 60_000 }).toBe(true);
   const first = (await firstStrips()).find(([version]) => version > v);
-  console.log(`heavy triplanar 480x270: ${frameMs.toFixed(0)} ms per whole frame, idle in ${idle} strips, a new version's first frame in ${first?.[1]}`);
-  expect(first?.[1], `the first frame of version ${first?.[0]}: fewer strips than idle`).toBeLessThan(idle);
-  if (frameMs <= 1.5 * FIRST_FRAME_STRIP_MS) expect(first?.[1], `the first frame of version ${first?.[0]} at ${frameMs.toFixed(0)} ms`).toBe(1);
+  const [version, strips, laidOutFor] = first ?? [0, 0, 0];
+  console.log(`heavy triplanar 480x270: ${frameMs.toFixed(0)} ms per whole frame, idle in ${idle} strips, a new version's first frame in ${strips} (laid out for ${laidOutFor.toFixed(0)} ms)`);
+  expect(strips, `the first frame of version ${version}: fewer strips than idle`).toBeLessThan(idle);
+  // the frame loop's cost estimate moves from frame to frame (it is the last strip's time per pixel:
+  // SwiftShader's timer query reads 0.7-2x the frame's mean on a strip, by its rows and the machine's
+  // load), so 1 strip is not assured near 300 ms: the strips follow the estimate the frame was laid
+  // out for, in FIRST_FRAME_STRIP_MS each (strips of the budget would be several times as many)
+  expect(laidOutFor, 'a cost estimate near the idle frames\'').toBeGreaterThan(0.25 * frameMs);
+  expect(laidOutFor).toBeLessThan(4 * frameMs);
+  const expected = laidOutFor <= 1.5 * FIRST_FRAME_STRIP_MS ? 1 : Math.ceil(laidOutFor / FIRST_FRAME_STRIP_MS);
+  expect(strips, `the first frame of version ${version}, laid out for ${laidOutFor.toFixed(0)} ms`).toBe(expected);
   await expect.poll(() => page.evaluate(() => window.lab?.frameStats().strips ?? 1), { timeout: 60_000 }).toBeGreaterThan(1);
   expect(await page.evaluate(() => window.lab?.errors())).toEqual([]);
   await save(null);

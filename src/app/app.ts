@@ -103,6 +103,8 @@ export class App {
   private lastShaded = 0;
   /** Strips of the frame drawn last (1: drawn whole). */
   drawnStrips = 1;
+  /** The whole frame's cost (ms) the last frame's strips were laid out for. */
+  drawnStripsForMs = 0;
   /** Program version of the last whole frame the canvas shows (a frame in strips counts once whole). */
   shownVersion = -1;
   /** Whole frames shown per second (a frame drawn in strips counts once), for the status line. */
@@ -298,6 +300,7 @@ export class App {
       channelGeneration: this.channels.generation,
       ...(scaled ? { output: { width: this.canvas.width, height: this.canvas.height } } : {}),
       strips: this.stripCount(r.width, r.height),
+      stripsForMs: this.cost.frameMs(r.width, r.height),
     };
   }
 
@@ -632,6 +635,7 @@ export class App {
       // the scale moves once per whole frame (mid-frame, a new size would restart its strips)
       if (complete && this.cost.msPerPixel > 0 && this.budget.frameDone(this.cost.frameMs(scene?.width ?? this.canvas.width, scene?.height ?? this.canvas.height), now)) this.dirty = true;
       this.drawnStrips = strips;
+      this.drawnStripsForMs = scene?.stripsForMs ?? 0;
       this.lastDrawAt = now;
       const errs = this.compositor.errors;
       const sig = errs.length === 0 ? '[]' : JSON.stringify(errs);

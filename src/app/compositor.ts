@@ -48,6 +48,8 @@ export interface CompositorScene extends ReferenceScene {
    * waits for one strip, not a frame.
    */
   strips?: number;
+  /** The whole frame's cost (ms) the strip count was laid out for: the frame loop's estimate. */
+  stripsForMs?: number;
 }
 
 /** The compositor's pins in Programs: B or the reference, whichever the frame draws. */

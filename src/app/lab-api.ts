@@ -109,7 +109,7 @@ export interface Lab {
    * `frameMs`: what a whole frame costs; `shownVersion`: the program version (programVersion()) of
    * the last whole frame on the canvas.
    */
-  frameStats(): { frames: number; medianMs: number; p95Ms: number; scale: number; drawnScale: number; strips: number; frameMs: number; shownVersion: number };
+  frameStats(): { frames: number; medianMs: number; p95Ms: number; scale: number; drawnScale: number; strips: number; stripsForMs: number; frameMs: number; shownVersion: number };
   /**
    * Beside renderer(): how this context compiles (KHR_parallel_shader_compile: in the background,
    * the previous program drawing meanwhile; without it, in place) and whether a compile is running.
@@ -258,7 +258,7 @@ export function createLab(app: App, renderer: string): Lab {
     frameStats() {
       const xs = [...app.cpuMs].sort((a, b) => a - b);
       const at = (q: number): number => xs[Math.min(xs.length - 1, Math.floor(q * xs.length))] ?? 0;
-      return { frames: xs.length, medianMs: at(0.5), p95Ms: at(0.95), scale: app.budget.scale, drawnScale: app.drawnScale, strips: app.drawnStrips, frameMs: app.budget.lastFrameMs, shownVersion: app.shownVersion };
+      return { frames: xs.length, medianMs: at(0.5), p95Ms: at(0.95), scale: app.budget.scale, drawnScale: app.drawnScale, strips: app.drawnStrips, stripsForMs: app.drawnStripsForMs, frameMs: app.budget.lastFrameMs, shownVersion: app.shownVersion };
     },
     screenshot: (opts: ShotOptions = {}) => app.atFullResolution(() => screenshot(app, opts)),
     record: (opts: RecordOptions) => app.atFullResolution(() => record(app, opts)),
