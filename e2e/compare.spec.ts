@@ -234,6 +234,48 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   expect(consoleErrors).toEqual([]);
 });
 
+test('reflight=linear: the reference averages and filters in linear light, so at the horizon it meets brute force where the encoded one stays darker; the page shows it alike', async ({ page, consoleErrors }) => {
+  test.setTimeout(300_000);
+  const [w, h] = [160, 90];
+  await openLab(page, `technique=triplanar&t=2&samples=4&size=${w}x${h}`);
+  // the horizon band of the orbit view (GL rows from the bottom), where fog makes the shading convex
+  // in the albedo: measured there, the encoded reference is 3.6 levels darker than brute force at
+  // N = 16, the linear one 0.7 brighter (brute force itself still gains ~0.2 from N = 8 to 16)
+  const crop = [0, 48, w, 20] as const;
+  const r = await page.evaluate(async ([crop, w]) => {
+    const lab = window.lab;
+    if (!lab) throw new Error('no lab');
+    const [x0, y0, cw, ch] = crop;
+    const mean = (px: Uint8Array) => {
+      let s = 0;
+      for (let y = y0; y < y0 + ch; y++) for (let x = x0; x < x0 + cw; x++) for (let c = 0; c < 3; c++) s += px[(y * w + x) * 4 + c] ?? 0;
+      return s / (3 * cw * ch);
+    };
+    const out: Record<string, number> = {};
+    for (const light of ['encoded', 'linear']) {
+      await lab.set({ params: { reflight: light } });
+      const ref = await lab.reference({ crop: [...crop] });
+      const brute = await lab.reference({ quality: 'brute', samples: 16, crop: [...crop] });
+      out[light] = mean(ref.data) - mean(brute.data);
+      out[`${light}-mean`] = mean(ref.data);
+    }
+    const whole = await lab.reference({});
+    return { bias: out, whole: Array.from(whole.data) };
+  }, [crop, w] as const);
+  const b = r.bias;
+  console.log(`horizon band, reference N=4 minus brute force N=16: encoded ${b.encoded?.toFixed(2)} levels, linear ${b.linear?.toFixed(2)}`);
+  expect(b.encoded ?? 0, 'the encoded reference is darker than brute force at the horizon').toBeLessThan(-2);
+  expect(Math.abs(b.linear ?? Infinity), 'the linear-light reference is within a third of that').toBeLessThan(Math.abs(b.encoded ?? 0) / 3);
+  expect(b['linear-mean'] ?? 0, 'and brighter than the encoded one').toBeGreaterThan((b['encoded-mean'] ?? 0) + 2);
+  // the page's reference view with reflight=linear ends on lab.reference's image
+  await page.evaluate(() => window.lab?.set({ params: { quality: 'reference' } }));
+  const bar = page.locator('#reference-progress');
+  await expect(bar).toBeVisible();
+  await expect(bar).toBeHidden({ timeout: 120_000 });
+  expect(same(await captureCanvas(page), r.whole), 'page reference vs lab.reference, reflight=linear').toBe(0);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('lab.measure: fetches, GPU time by timer query growing with a heavier shader, error vs reference, A vs B', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
   // objects=dominant: one evaluation per pixel, each method's own fetch count on the objects too

@@ -1,5 +1,5 @@
 // How converged the ground-truth reference is: node scripts/reference-check.mjs [--size WxH] [--n N]
-//   [--brute N] [--techniques a,b] [--refine L] [--no-bias]
+//   [--brute N] [--techniques a,b] [--refine L] [--light encoded|linear] [--crops horizon,object] [--no-self] [--no-bias]
 // Prints, per technique, the reference at N/2 against N (orbit view; whole image and textured
 // pixels away from silhouettes), then the reference against brute force at a high count on a
 // 64x64 crop at the horizon and one on an object. Starts its own Vite dev server (as the report).
@@ -16,6 +16,8 @@ const n = Number(arg('n', '8'));
 const bruteN = Number(arg('brute', '32'));
 const only = arg('techniques', '');
 const refine = arg('refine', undefined); // refinement levels (the page's default when not given)
+const light = arg('light', undefined); // reflight: how the reference averages (the page's default when not given)
+const cropNames = arg('crops', 'horizon,object').split(',');
 
 const server = await createServer({ server: { port: 0, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'error' });
 await server.listen();
@@ -28,16 +30,16 @@ try {
   await page.waitForFunction(() => window.lab !== undefined);
   await page.evaluate(() => window.lab.ready);
   await page.evaluate("import('/src/report/page-reference.ts').then((m) => { window.__ref = m; })");
-  const slugs = only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
+  const slugs = process.argv.includes('--no-self') ? [] : only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
   // each technique with its own channels: a switch carries same-named values over (triplanar's
   // iChannel1, the stones normal map, would otherwise become tiling-virtual's index texture)
   const channels = await page.evaluate(() =>
     Object.fromEntries(window.lab.techniques().map((t) => [t.slug, Object.fromEntries(t.params.filter((p) => /^ch\d$/.test(p.name)).map((p) => [p.name, p.default]))])),
   );
   const extra = Object.fromEntries(
-    Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}), ...(refine === undefined ? {} : { refine: Number(refine) }) }]),
+    Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}), ...(refine === undefined ? {} : { refine: Number(refine) }), ...(light === undefined ? {} : { reflight: light }) }]),
   );
-  console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`} (PSNR dB)`);
+  console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`}${light === undefined ? '' : `, reflight=${light}`} (PSNR dB)`);
   for (const s of slugs) {
     const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
     console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s; refined ${r.refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ') || 'none'})`);
@@ -45,9 +47,9 @@ try {
   if (!process.argv.includes('--no-bias')) {
     // GL rows count from the bottom: the horizon band of the orbit view, and the sphere
     const crops = { horizon: [Math.round(width * 0.1), Math.round(height * 0.62), 64, 64], object: [Math.round(width * 0.42), Math.round(height * 0.3), 64, 64] };
-    for (const [name, crop] of Object.entries(crops)) {
-      const b = await page.evaluate(([c, n, m]) => window.__ref.bias(window.lab, 'triplanar', c, n, m), [crop, n, bruteN]);
-      console.log(`bias, triplanar, ${name} crop [${crop}]: reference N=${n} vs brute N=${bruteN}: ${b.vsBrute.toFixed(2)} dB; reference floor (N/2 vs N) ${b.floor.toFixed(2)} dB; brute floor (${bruteN / 2} vs ${bruteN}) ${b.bruteFloor.toFixed(2)} dB`);
+    for (const [name, crop] of Object.entries(crops).filter(([name]) => cropNames.includes(name))) {
+      const b = await page.evaluate(([c, n, m, extra]) => window.__ref.bias(window.lab, 'triplanar', c, n, m, extra), [crop, n, bruteN, light === undefined ? {} : { reflight: light }]);
+      console.log(`bias, triplanar${light === undefined ? '' : `, reflight=${light}`}, ${name} crop [${crop}]: reference N=${n} vs brute N=${bruteN}: ${b.vsBrute.toFixed(2)} dB; reference floor (N/2 vs N) ${b.floor.toFixed(2)} dB; brute floor (${bruteN / 2} vs ${bruteN}) ${b.bruteFloor.toFixed(2)} dB; mean difference ${b.meanDiff.toFixed(2)} levels`);
     }
   }
 } finally {

@@ -158,6 +158,17 @@ export const refine: FloatParam = {
   help: 'quality=reference draws again at 2N the pixels where N/2 and N disagree by 3 levels or more (8-bit, any channel), then at 4N where N and 2N still do, up to this many times (0 = plain N x N; brute force is never refined)',
 };
 
+export const refLight: ChoiceParam = {
+  kind: 'choice',
+  group: 'view',
+  name: 'reflight',
+  label: 'reference light',
+  options: ['encoded', 'linear'],
+  default: 'encoded',
+  uniform: false,
+  help: 'how quality=reference and brute average: encoded = the rays\' display-encoded colours, the texture filtered as stored (the GPU\'s way); linear = the rays\' mean in linear light and the material filtered in linear light, unbiased against brute force where fog or shading is non-linear (the horizon), ~2x the time on SwiftShader',
+};
+
 export const diffGain: FloatParam = {
   kind: 'float',
   group: 'view',
@@ -185,6 +196,6 @@ export const aspect: ChoiceParam = {
 };
 
 export const sceneParams = [camera, yaw, pitch, dist, scale, derivatives] as const;
-export const measureParams = [quality, samples, refine, diffGain] as const;
+export const measureParams = [quality, samples, refine, refLight, diffGain] as const;
 export const samplerParams = [filter, aniso, res, budget] as const;
 export const layoutParams = [aspect] as const;

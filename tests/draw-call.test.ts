@@ -21,6 +21,7 @@ function inputs(samplers: string[]): DrawInputs {
       resolve: (i, name) => (name ? tex(`${name}@${i}`, 256 >> i) : undefined),
       mipStandIn: (like) => tex(`mip-of-${like.origin}`, like.width),
       histograms: { of: () => undefined, tableSampler: () => ({}) as WebGLSampler } as unknown as DrawInputs['channels']['histograms'],
+      linearLight: { of: (like: GpuTexture) => tex(`linear-${like.origin}`, like.width) } as unknown as DrawInputs['channels']['linearLight'],
     },
     sampler: (filter, aniso) => {
       samplers.push(`${filter}/${aniso}`);
@@ -54,6 +55,22 @@ describe('drawCallFor', () => {
     expect(names[0]).toMatch(/^mip-of-/);
     expect(names.filter(Boolean).length, 'tiling-virtual binds an index texture too').toBeGreaterThan(1);
     expect(names.slice(1).filter(Boolean).every((n) => !n?.startsWith('mip-of-'))).toBe(true);
+  });
+
+  it('reflight=linear binds the linear-light copy of iChannel0 in a reference or brute-force draw only', () => {
+    const name = (call: ReturnType<typeof drawCallFor>, i: number) => (call.channels[i]?.texture as unknown as { name: string } | undefined)?.name;
+    for (const quality of ['reference', 'brute']) {
+      const call = drawCallFor({ info, tech, params: { ...carryOver(tech.params, {}), quality, reflight: 'linear' } }, inputs([]));
+      expect(name(call, 0), quality).toMatch(/^linear-/);
+      expect(name(call, 1), 'the index texture is data: as stored').not.toMatch(/^linear-/);
+      expect(call.uniforms.u_refLinear).toBe(true);
+    }
+    const others: Record<string, string>[] = [{ quality: 'normal', reflight: 'linear' }, { quality: 'reference', reflight: 'encoded' }, { quality: 'reference' }];
+    for (const params of others) {
+      const call = drawCallFor({ info, tech, params: { ...carryOver(tech.params, {}), ...params } }, inputs([]));
+      expect(name(call, 0), JSON.stringify(params)).not.toMatch(/^linear-/);
+      expect(call.uniforms.u_refLinear).toBe(false);
+    }
   });
 
   it('iDate counts seconds since midnight', () => {

@@ -3,6 +3,7 @@
 import type { GL } from '../gl/context';
 import { type GpuTexture, createMipDebugTexture, decodeImage, deleteTexture, maxTextureSize, uploadImage } from '../gl/textures';
 import { HistogramChannels } from './histogram-channels';
+import { LinearLightChannels } from './linear-light-channels';
 
 export const CHANNELS = 4;
 
@@ -23,6 +24,8 @@ export class Channels {
   generation = 0;
   /** Data computed from a channel's image (histogram-preserving tiling's tables). */
   readonly histograms: HistogramChannels;
+  /** The reference's linear-light copies of colour textures. */
+  readonly linearLight: LinearLightChannels;
 
   /** `onFailure` gets a message for the page when a shipped texture fails to load or decode. */
   constructor(
@@ -30,6 +33,7 @@ export class Channels {
     private readonly onFailure: (message: string) => void,
   ) {
     this.histograms = new HistogramChannels(gl, onFailure);
+    this.linearLight = new LinearLightChannels(gl, onFailure);
   }
 
   /** The named texture if it is loaded; starts loading it otherwise. */

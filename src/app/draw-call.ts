@@ -14,7 +14,7 @@ export interface DrawInputs {
   clock: Pick<Clock, 'time' | 'delta' | 'fps' | 'frame'>;
   mouse: readonly [number, number, number, number];
   date: Date;
-  channels: Pick<Channels, 'resolve' | 'mipStandIn' | 'histograms'>;
+  channels: Pick<Channels, 'resolve' | 'mipStandIn' | 'histograms' | 'linearLight'>;
   /** The sampler object for a filter name and anisotropy (gl/textures.ts SamplerCache). */
   sampler(filter: string, aniso: number): WebGLSampler;
 }
@@ -36,6 +36,10 @@ export function drawCallFor(run: ProgramRun, inputs: DrawInputs, overrides: Reco
     u_tileOffset: [0, 0], // a program keeps uniform values: a screenshot tile's offset must not stay
     u_footprint: 1,
   };
+  // reflight=linear, in a reference or brute-force draw: rays averaged and the material filtered in
+  // linear light (src/linear-light.ts, MAIN_REFERENCE in shaders/prelude.ts)
+  const linear = params.reflight === 'linear' && (params.quality === 'reference' || params.quality === 'brute');
+  uniforms.u_refLinear = linear;
   for (const p of tech.params) {
     if (isUniform(p)) uniforms[uniformName(p)] = uniformValue(p, params[p.name] ?? p.default);
   }
@@ -58,6 +62,8 @@ export function drawCallFor(run: ProgramRun, inputs: DrawInputs, overrides: Reco
     // the mip view shows the level chosen for the material (iChannel0, or its Gaussianised copy);
     // data channels such as the virtual pattern's index texture keep their real content
     if (tex && (i === 0 || i === derived?.gauss) && params.view === 'mip') tex = inputs.channels.mipStandIn(tex);
+    // a ground truth in linear light filters the material (iChannel0, display-encoded colour) so
+    else if (tex && i === 0 && linear) tex = inputs.channels.linearLight.of(tex);
     channels.push(tex ? { texture: tex.texture, sampler: s } : undefined);
   }
   uniforms.iChannelResolution = res;

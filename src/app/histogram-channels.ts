@@ -2,16 +2,16 @@
 // texture and inverse table, computed once per image (src/tiling/histogram.ts) and cached by the
 // source texture, so a newly loaded image (a new texture) gets new tables and an old one keeps its own.
 import type { GL } from '../gl/context';
-import { type HistogramTextures, deleteHistogram, readTexture, tableSampler, uploadHistogram } from '../gl/histogram-textures';
-import type { GpuTexture } from '../gl/textures';
+import { type HistogramTextures, deleteHistogram, tableSampler, uploadHistogram } from '../gl/histogram-textures';
+import { type GpuTexture, readTexture } from '../gl/textures';
 import { buildHistogramTables } from '../tiling/histogram';
+import { DerivedCache } from './derived-cache';
 
 /** Tables kept at once (shipped textures and recent user images); the oldest go first. */
 const KEEP = 6;
 
 export class HistogramChannels {
-  private readonly cache = new Map<WebGLTexture, HistogramTextures>();
-  private readonly failed = new WeakSet<WebGLTexture>();
+  private readonly cache: DerivedCache<HistogramTextures>;
   /** Tables built so far (each build is one image's precomputation). */
   builds = 0;
   /** Milliseconds of the last build (read-back, tables, upload). */
@@ -21,36 +21,24 @@ export class HistogramChannels {
   constructor(
     private readonly gl: GL,
     private readonly onFailure: (message: string) => void,
-  ) {}
+  ) {
+    this.cache = new DerivedCache(KEEP, (h) => deleteHistogram(gl, h));
+  }
 
   /** The tables of `source`, built on first use; undefined (with a message) if they cannot be built. */
   of(source: GpuTexture): HistogramTextures | undefined {
-    const hit = this.cache.get(source.texture);
-    if (hit) {
-      // most recently used last, so the oldest is evicted first
-      this.cache.delete(source.texture);
-      this.cache.set(source.texture, hit);
-      return hit;
-    }
-    if (this.failed.has(source.texture)) return undefined;
-    try {
-      const t0 = performance.now();
-      const tables = buildHistogramTables(readTexture(this.gl, source), source.width, source.height);
-      const tex = uploadHistogram(this.gl, tables, source.origin);
-      this.lastBuildMs = performance.now() - t0;
-      this.builds++;
-      this.cache.set(source.texture, tex);
-      while (this.cache.size > KEEP) {
-        const [oldest, old] = this.cache.entries().next().value as [WebGLTexture, HistogramTextures];
-        deleteHistogram(this.gl, old);
-        this.cache.delete(oldest);
-      }
-      return tex;
-    } catch (e) {
-      this.failed.add(source.texture);
-      this.onFailure(`histogram tables of ${source.origin}: ${(e as Error).message}`);
-      return undefined;
-    }
+    return this.cache.of(
+      source.texture,
+      () => {
+        const t0 = performance.now();
+        const tables = buildHistogramTables(readTexture(this.gl, source), source.width, source.height);
+        const tex = uploadHistogram(this.gl, tables, source.origin);
+        this.lastBuildMs = performance.now() - t0;
+        this.builds++;
+        return tex;
+      },
+      (e) => this.onFailure(`histogram tables of ${source.origin}: ${e.message}`),
+    );
   }
 
   tableSampler(): WebGLSampler {

@@ -1,27 +1,10 @@
-// GL side of histogram-preserving tiling: read a channel's image back (its level 0, so shipped
+// GL side of histogram-preserving tiling: from a channel's image read back (gl/textures.ts readTexture, level 0, so shipped
 // textures and user images alike, whatever their file format was), upload the Gaussianised texture
 // (RGBA8, full mip chain) and the inverse table (RGBA16F, filtered between entries and levels).
 import type { GL } from './context';
 import type { GpuTexture } from './textures';
 import type { HistogramTables } from '../tiling/histogram';
 import { LUT_SIZE } from '../tiling/histogram';
-
-/** Level 0 of a texture as RGBA8 (rows bottom-up as uploaded). */
-export function readTexture(gl: GL, tex: GpuTexture): Uint8Array {
-  const fb = gl.createFramebuffer();
-  const prev = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
-  try {
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex.texture, 0);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`${tex.origin}: its pixels cannot be read back`);
-    const px = new Uint8Array(4 * tex.width * tex.height);
-    gl.readPixels(0, 0, tex.width, tex.height, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    return px;
-  } finally {
-    gl.bindFramebuffer(gl.FRAMEBUFFER, prev);
-    gl.deleteFramebuffer(fb);
-  }
-}
 
 export interface HistogramTextures {
   gauss: GpuTexture;

@@ -1,4 +1,4 @@
-// Textures: decode (URL or user file) -> upload with a full mip chain; the mip-level debug texture;
+// Textures: decode (URL or user file) -> upload with a full mip chain; read level 0 back; float mip chains (the reference's linear-light copies);
 // sampler objects for the filter and anisotropy settings. Only GL code here.
 import type { GL } from './context';
 import { mipColor, mipLevelCount, mipLevelSize } from '../mip-levels';
@@ -37,6 +37,23 @@ export function uploadImage(gl: GL, img: ImageBitmap, origin: string): GpuTextur
   gl.generateMipmap(gl.TEXTURE_2D);
   gl.bindTexture(gl.TEXTURE_2D, null);
   return { texture, width: img.width, height: img.height, origin };
+}
+
+/** Level 0 of a texture as RGBA8 (rows bottom-up as uploaded). */
+export function readTexture(gl: GL, tex: GpuTexture): Uint8Array {
+  const fb = gl.createFramebuffer();
+  const prev = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
+  try {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex.texture, 0);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`${tex.origin}: its pixels cannot be read back`);
+    const px = new Uint8Array(4 * tex.width * tex.height);
+    gl.readPixels(0, 0, tex.width, tex.height, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return px;
+  } finally {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, prev);
+    gl.deleteFramebuffer(fb);
+  }
 }
 
 /** The largest width or height this GPU takes for a texture. */
@@ -103,4 +120,14 @@ export class SamplerCache {
     this.cache.set(key, s);
     return s;
   }
+}
+
+/** A float texture (RGBA16F, filterable in WebGL2) from its levels, finest first: a full mip chain. */
+export function uploadFloatMips(gl: GL, levels: readonly { width: number; height: number; data: Float32Array }[], origin: string): GpuTexture {
+  const texture = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+  levels.forEach((l, i) => gl.texImage2D(gl.TEXTURE_2D, i, gl.RGBA16F, l.width, l.height, 0, gl.RGBA, gl.FLOAT, l.data));
+  gl.bindTexture(gl.TEXTURE_2D, null);
+  return { texture, width: levels[0]?.width ?? 0, height: levels[0]?.height ?? 0, origin };
 }

@@ -53,11 +53,20 @@ export interface Bias {
   /** The reference's own floor (N/2 against N) and brute force's (bruteN/2 against bruteN) on the crop. */
   floor: number;
   bruteFloor: number;
+  /** The reference's mean minus brute force's over the crop (8-bit levels, RGB): the bias proper, noise averaged out. */
+  meanDiff: number;
 }
 
-/** The reference against brute force on a crop (orbit view). */
-export async function bias(lab: Lab, technique: string, crop: Crop, n: number, bruteN: number): Promise<Bias> {
-  const { width: w } = await show(lab, technique, { ...VIEWS.orbit, view: 'shaded' });
+/** The mean of an RGBA8 image's RGB values. */
+function meanRgb(px: Uint8Array): number {
+  let s = 0;
+  for (let i = 0; i < px.length; i += 4) s += (px[i] ?? 0) + (px[i + 1] ?? 0) + (px[i + 2] ?? 0);
+  return s / Math.max(1, (3 * px.length) / 4);
+}
+
+/** The reference against brute force on a crop (orbit view; `params` on top, e.g. reflight). */
+export async function bias(lab: Lab, technique: string, crop: Crop, n: number, bruteN: number, params: Record<string, unknown> = {}): Promise<Bias> {
+  const { width: w } = await show(lab, technique, { ...VIEWS.orbit, view: 'shaded', ...params });
   const ref = await lab.reference({ samples: n, crop });
   const brute = await lab.reference({ samples: bruteN, quality: 'brute', crop });
   const c = (px: Uint8Array | undefined): Uint8Array => cropOf(px ?? new Uint8Array(0), w, crop);
@@ -69,5 +78,6 @@ export async function bias(lab: Lab, technique: string, crop: Crop, n: number, b
     vsBrute: psnr(c(ref.data), c(brute.data)),
     floor: psnr(c(ref.noise?.image), c(ref.data)),
     bruteFloor: psnr(c(brute.noise?.image), c(brute.data)),
+    meanDiff: meanRgb(c(ref.data)) - meanRgb(c(brute.data)),
   };
 }

@@ -116,6 +116,7 @@ export const MAIN_REFERENCE = `
 ${TILE_OFFSET}
 uniform int u_refN;
 uniform bool u_refMasked; // a refinement pass: only the pixels set in u_refMask are drawn again
+uniform bool u_refLinear; // reflight=linear: the rays' mean in linear light (decoded with pow 2.2, encoded again)
 uniform sampler2D u_refMask;
 out vec4 shadertoy_out_color;
 void main() {
@@ -137,10 +138,11 @@ void main() {
     for (int i = 0; i < rays; i++) {
         vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
         mainImage(color, gl_FragCoord.xy + u_tileOffset + (vec2(i, j) + 0.5) / float(u_refN) - 0.5);
-        acc += color.rgb;
+        acc += u_refLinear ? pow(clamp(color.rgb, 0.0, 1.0), vec3(2.2)) : color.rgb;
     }
     if (skip) discard;
-    shadertoy_out_color = vec4(acc / float(u_refN * u_refN), 1.0);
+    vec3 mean = acc / float(u_refN * u_refN);
+    shadertoy_out_color = vec4(u_refLinear ? pow(mean, vec3(1.0 / 2.2)) : mean, 1.0);
 }
 `;
 

@@ -5,6 +5,8 @@
 //   vec4 fetchTex(sampler2D s, vec2 uv)                      texture() with implicit derivatives
 //   vec4 fetchMean(sampler2D s)                              the coarsest mip level: the texture's mean colour
 //   vec4 fetchTable(sampler2D t, vec2 uv)                    a lookup-table read (level 0), counted in g_tableFetches
+//   vec4 fetchEncoded(vec4 t)                                what the three colour reads return: t, or in a
+//                                                            reference, a linear-light copy's texel encoded again
 // u_footprint (app uniform) scales the gradients: 1 normally; 1/N in the ground-truth reference,
 // whose N x N sub-pixel rays each filter their own 1/N share of the pixel; 0 in the brute-force
 // reference (quality=brute), where every fetch reads the finest mip level.
@@ -15,11 +17,21 @@
 #define SAMPLE_FETCH
 #include "../common/globals.glsl"
 
+// A ground truth with reflight=linear binds the material as a linear-light copy (src/linear-light.ts: texels decoded
+// with pow 2.2, mips averaged in linear light, alpha + 2 as its mark); what the filter returns is
+// encoded again, so the technique's code sees display-encoded colour as everywhere else.
+vec4 fetchEncoded(vec4 t) {
+#ifdef LAB_REFERENCE
+    if (t.a >= 1.5) return vec4(pow(max(t.rgb, 0.0), vec3(1.0 / 2.2)), t.a - 2.0);
+#endif
+    return t;
+}
+
 vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
 #ifdef LAB_INSTRUMENT
     g_fetches++;
 #endif
-    return textureGrad(s, uv, dx * u_footprint, dy * u_footprint);
+    return fetchEncoded(textureGrad(s, uv, dx * u_footprint, dy * u_footprint));
 }
 
 vec4 fetchTex(sampler2D s, vec2 uv) {
@@ -29,15 +41,15 @@ vec4 fetchTex(sampler2D s, vec2 uv) {
     // u_footprint is a uniform: both branches are uniform control flow for the implicit derivatives.
     // In a reference, dFdx(uv) spans one pixel (neighbouring fragments run the same sub-pixel ray),
     // so scaling it gives the sub-ray's share, as for fetchGrad.
-    if (u_footprint == 1.0) return texture(s, uv);
-    return textureGrad(s, uv, dFdx(uv) * u_footprint, dFdy(uv) * u_footprint);
+    if (u_footprint == 1.0) return fetchEncoded(texture(s, uv));
+    return fetchEncoded(textureGrad(s, uv, dFdx(uv) * u_footprint, dFdy(uv) * u_footprint));
 }
 
 vec4 fetchMean(sampler2D s) {
 #ifdef LAB_INSTRUMENT
     g_fetches++;
 #endif
-    return textureLod(s, vec2(0.5), 16.0); // 16: past the last level of any texture up to 65536 texels
+    return fetchEncoded(textureLod(s, vec2(0.5), 16.0)); // 16: past the last level of any texture up to 65536 texels
 }
 
 vec4 fetchTable(sampler2D t, vec2 uv) {
