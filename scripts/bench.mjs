@@ -20,7 +20,8 @@
 //     noise estimate (N/2 too) and refined as lab.reference and the report render it (the default
 //     refine levels), beside quality=brute, the former mode (every fetch at the finest mip),
 //     interleaved so load drift hits all alike; and triplanar and tiling-hex refined beside their
-//     plain reference + noise (refine=0, the design before refinement).
+//     plain reference + noise (refine=0, the design before refinement); triplanar refined with
+//     reflight=linear (rays and material in linear light) beside the default, reflight=encoded.
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
 // BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
 // BENCH_TECHNIQUES=a,b the typing section's techniques (default all);
@@ -377,24 +378,33 @@ try {
   if (ONLY.includes('reference')) {
     // the plain N x N reference (refine 0, the design before refinement) and the default, refined
     // where N/2 and N disagree; triplanar, and tiling-hex (the most refined) beside its plain one
-    const time = (o) => page.evaluate(async (o) => { const t0 = performance.now(); const r = await window.lab.reference(o); return [performance.now() - t0, r.noise?.refined ?? []]; }, o);
+    // `params`: page parameters the reference reads (reflight), set before the clock starts and reset after
+    const time = (o) => page.evaluate(async ({ params, ...o }) => {
+      if (params) await window.lab.set({ params });
+      const t0 = performance.now();
+      const r = await window.lab.reference(o);
+      const ms = performance.now() - t0;
+      if (params) await window.lab.set({ params: { reflight: 'encoded' } });
+      return [ms, r.noise?.refined ?? []];
+    }, o);
     const refinedAs = {};
     for (const slug of ['triplanar', 'tiling-hex']) {
       await page.goto(`${base}?technique=${slug}&size=480x270&gui=0&t=2&samples=8`);
       await page.evaluate(() => window.lab.ready);
       const modes = slug === 'triplanar'
-        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false, refine: 0 }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' } }
+        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false, refine: 0 }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, reflight=linear': { quality: 'reference', params: { reflight: 'linear' } } }
         : { 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' } };
       const took = Object.fromEntries(Object.keys(modes).map((k) => [k, []]));
       for (let i = 0; i < REF_RUNS; i++) {
         for (const [name, opts] of Object.entries(modes)) {
           const [ms, refined] = await time(opts);
           took[name].push(ms);
-          if (refined.length > 0) refinedAs[slug] = refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ');
+          if (refined.length > 0) refinedAs[opts.params ? 'linear' : slug] = refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ');
         }
       }
       if (slug === 'triplanar') for (const name of ['reference', 'reference + noise', 'reference + noise, refined']) figure(`reference 480x270 N=8, triplanar, ${name}`, took[name], took.brute, 'ms', 'brute force (quality=brute)');
       figure(`reference 480x270 N=8, ${slug}, refined (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise'], 'ms', 'the plain reference + noise (refine=0)');
+      if (slug === 'triplanar') figure(`reference 480x270 N=8, triplanar, refined, reflight=linear (${refinedAs.linear ?? 'nothing'})`, took['reference + noise, refined, reflight=linear'], took['reference + noise, refined'], 'ms', 'the same, reflight=encoded (the default)');
     }
   }
   writeFileSync(OUT, `${JSON.stringify({ renderer, runs: RUNS, date: new Date().toISOString(), figures }, null, 2)}\n`);
