@@ -19,7 +19,26 @@ export interface FloatLevel {
   data: Float32Array;
 }
 
-/** Level 0 decoded to linear light, then every coarser level as 2x2 box averages (odd sizes clamp at the edge). */
+/**
+ * One axis of a level halved by area: destination texel i averages the source span
+ * [i * n / m, (i + 1) * n / m), whole texels weighted 1 and the span's ends by their overlap, so an
+ * odd size keeps every texel (a box filter over the area, as a 2x2 average is for even sizes).
+ */
+function halveAxis(src: Float32Array, n: number, m: number, count: number, stride: number, step: number, out: Float32Array, outStride: number, outStep: number): void {
+  const span = n / m;
+  for (let line = 0; line < count; line++) {
+    for (let i = 0; i < m; i++) {
+      const a = i * span, b = (i + 1) * span;
+      for (let c = 0; c < 4; c++) {
+        let sum = 0;
+        for (let j = Math.floor(a); j < Math.min(n, Math.ceil(b)); j++) sum += (Math.min(b, j + 1) - Math.max(a, j)) * (src[line * stride + j * step + c] ?? 0);
+        out[line * outStride + i * outStep + c] = sum / span;
+      }
+    }
+  }
+}
+
+/** Level 0 decoded to linear light, then every coarser level the box average of the one above by area. */
 export function linearLightMips(rgba8: Uint8Array, width: number, height: number): FloatLevel[] {
   const decode = new Float32Array(256);
   for (let i = 0; i < 256; i++) decode[i] = (i / 255) ** DISPLAY_GAMMA;
@@ -33,13 +52,11 @@ export function linearLightMips(rgba8: Uint8Array, width: number, height: number
   const levels: FloatLevel[] = [{ width, height, data: base }];
   for (let prev = levels[0]; prev && (prev.width > 1 || prev.height > 1); prev = levels[levels.length - 1]) {
     const w = Math.max(1, prev.width >> 1), h = Math.max(1, prev.height >> 1);
+    // rows first (prev.height rows of prev.width to w), then columns (w columns of prev.height to h)
+    const rows = new Float32Array(w * prev.height * 4);
+    halveAxis(prev.data, prev.width, w, prev.height, prev.width * 4, 4, rows, w * 4, 4);
     const data = new Float32Array(w * h * 4);
-    const at = (x: number, y: number, c: number): number =>
-      prev.data[(Math.min(y, prev.height - 1) * prev.width + Math.min(x, prev.width - 1)) * 4 + c] ?? 0;
-    for (let y = 0; y < h; y++)
-      for (let x = 0; x < w; x++)
-        for (let c = 0; c < 4; c++)
-          data[(y * w + x) * 4 + c] = 0.25 * (at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) + at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c));
+    halveAxis(rows, prev.height, h, w, 4, w * 4, data, 4, w * 4);
     levels.push({ width: w, height: h, data });
   }
   return levels;

@@ -57,17 +57,22 @@ describe('drawCallFor', () => {
     expect(names.slice(1).filter(Boolean).every((n) => !n?.startsWith('mip-of-'))).toBe(true);
   });
 
-  it('reflight=linear binds the linear-light copy of iChannel0 in a reference or brute-force draw only', () => {
+  it('reflight=linear binds the linear-light copy of iChannel0 in a reference or brute-force pass only', () => {
     const name = (call: ReturnType<typeof drawCallFor>, i: number) => (call.channels[i]?.texture as unknown as { name: string } | undefined)?.name;
     for (const quality of ['reference', 'brute']) {
-      const call = drawCallFor({ info, tech, params: { ...carryOver(tech.params, {}), quality, reflight: 'linear' } }, inputs([]));
+      const call = drawCallFor({ info, tech, params: { ...carryOver(tech.params, {}), quality, reflight: 'linear' } }, inputs([]), { u_refN: 4 });
       expect(name(call, 0), quality).toMatch(/^linear-/);
       expect(name(call, 1), 'the index texture is data: as stored').not.toMatch(/^linear-/);
       expect(call.uniforms.u_refLinear).toBe(true);
     }
-    const others: Record<string, string>[] = [{ quality: 'normal', reflight: 'linear' }, { quality: 'reference', reflight: 'encoded' }, { quality: 'reference' }];
-    for (const params of others) {
-      const call = drawCallFor({ info, tech, params: { ...carryOver(tech.params, {}), ...params } }, inputs([]));
+    // no reference pass (a technique's own program under the strips, no u_refN), or reflight encoded
+    const others: [Record<string, string>, Record<string, unknown>][] = [
+      [{ quality: 'reference', reflight: 'linear' }, {}],
+      [{ quality: 'reference', reflight: 'encoded' }, { u_refN: 4 }],
+      [{ quality: 'reference' }, { u_refN: 4 }],
+    ];
+    for (const [params, overrides] of others) {
+      const call = drawCallFor({ info, tech, params: { ...carryOver(tech.params, {}), ...params } }, inputs([]), overrides);
       expect(name(call, 0), JSON.stringify(params)).not.toMatch(/^linear-/);
       expect(call.uniforms.u_refLinear).toBe(false);
     }

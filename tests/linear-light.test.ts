@@ -32,13 +32,18 @@ describe('linearLightMips', () => {
     expect(top[3]).toBeCloseTo(1 + ALPHA_MARK, 6);
   });
 
-  it('a full chain for any size, as the GPU counts it (odd sizes clamp at the edge)', () => {
+  it('a full chain for any size, as the GPU counts it; odd sizes averaged by area, every texel kept', () => {
     for (const [w, h] of [[5, 3], [1, 7], [640, 360]] as const) {
       const levels = linearLightMips(image(w, h, (x, y) => [x % 256, y % 256, 7, 255]), w, h);
       expect(levels.length, `${w}x${h}`).toBe(mipLevelCount(w, h));
       levels.forEach((l, i) => expect([l.width, l.height]).toEqual(mipLevelSize(w, h, i)));
       for (const l of levels) expect(l.data.every((v) => Number.isFinite(v) && v >= 0 && v <= 1 + ALPHA_MARK)).toBe(true);
     }
+    // an odd size keeps every texel: a 3x1 row's 1x1 level is its mean, not its first two texels'
+    const row = linearLightMips(image(3, 1, (x) => (x === 2 ? [255, 255, 255, 255] : [0, 0, 0, 255])), 3, 1);
+    expect(row[1]?.data[0]).toBeCloseTo(1 / 3, 6);
+    const sq = linearLightMips(image(3, 3, (x, y) => (x === 2 && y === 2 ? [255, 255, 255, 255] : [0, 0, 0, 255])), 3, 3);
+    expect(sq[1]?.data[0]).toBeCloseTo(1 / 9, 6);
     // a flat image stays flat on every level
     const flat = linearLightMips(image(5, 3, () => [100, 100, 100, 255]), 5, 3);
     for (const l of flat) for (let i = 0; i < l.data.length; i += 4) expect(l.data[i]).toBeCloseTo((100 / 255) ** 2.2, 6);

@@ -87,11 +87,18 @@ export class Channels {
     const tex = uploadImage(this.gl, img, `file:${name}`);
     img.close();
     const old = this.userFiles[channel];
-    if (old) deleteTexture(this.gl, old);
+    if (old) this.deleteUserTexture(old);
     this.userFiles[channel] = tex;
     this.userBlobs[channel] = { blob: file, name };
     this.generation++;
     return tex;
+  }
+
+  /** A user image's texture and what was derived from it (histogram tables, the linear-light copy). */
+  private deleteUserTexture(t: GpuTexture): void {
+    this.histograms.forget(t);
+    this.linearLight.forget(t);
+    deleteTexture(this.gl, t);
   }
 
   /** The name of the image the user loaded into a channel (undefined: the named texture is bound). */
@@ -101,7 +108,7 @@ export class Channels {
 
   clearFile(channel: number): void {
     const old = this.userFiles[channel];
-    if (old) deleteTexture(this.gl, old);
+    if (old) this.deleteUserTexture(old);
     this.userFiles[channel] = undefined;
     this.userBlobs[channel] = undefined;
     this.generation++;

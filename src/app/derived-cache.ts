@@ -10,6 +10,13 @@ export class DerivedCache<T> {
     private readonly dispose: (t: T) => void,
   ) {}
 
+  /** Dispose of what was derived from `source` (deleted: a user image replaced or cleared). */
+  drop(source: WebGLTexture): void {
+    const t = this.cache.get(source);
+    if (t !== undefined) this.dispose(t);
+    this.cache.delete(source);
+  }
+
   /** What `make` derives from `source` (cached); undefined once it has thrown (`onError` got the error). */
   of(source: WebGLTexture, make: () => T, onError: (e: Error) => void): T | undefined {
     const hit = this.cache.get(source);

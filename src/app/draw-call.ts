@@ -36,9 +36,10 @@ export function drawCallFor(run: ProgramRun, inputs: DrawInputs, overrides: Reco
     u_tileOffset: [0, 0], // a program keeps uniform values: a screenshot tile's offset must not stay
     u_footprint: 1,
   };
-  // reflight=linear, in a reference or brute-force draw: rays averaged and the material filtered in
-  // linear light (src/linear-light.ts, MAIN_REFERENCE in shaders/prelude.ts)
-  const linear = params.reflight === 'linear' && (params.quality === 'reference' || params.quality === 'brute');
+  // reflight=linear, in a reference or brute-force pass (its uniforms carry u_refN; a technique's own
+  // program drawn with the reference's parameters, as under the strips, reads the texture as stored):
+  // rays averaged and the material filtered in linear light (src/linear-light.ts, MAIN_REFERENCE)
+  const linear = params.reflight === 'linear' && overrides.u_refN !== undefined;
   uniforms.u_refLinear = linear;
   for (const p of tech.params) {
     if (isUniform(p)) uniforms[uniformName(p)] = uniformValue(p, params[p.name] ?? p.default);

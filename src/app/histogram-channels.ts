@@ -41,6 +41,11 @@ export class HistogramChannels {
     );
   }
 
+  /** Delete the tables of a texture that is going away. */
+  forget(source: GpuTexture): void {
+    this.cache.drop(source.texture);
+  }
+
   tableSampler(): WebGLSampler {
     this.sampler ??= tableSampler(this.gl);
     return this.sampler;

@@ -18,6 +18,11 @@ export class LinearLightChannels {
     this.cache = new DerivedCache(KEEP, (t) => deleteTexture(gl, t));
   }
 
+  /** Delete the copy of a texture that is going away. */
+  forget(source: GpuTexture): void {
+    this.cache.drop(source.texture);
+  }
+
   /** The linear-light copy of `source`; the source itself (with a message, once) if it cannot be made. */
   of(source: GpuTexture): GpuTexture {
     return (
