@@ -106,7 +106,8 @@ export interface Lab {
    * and its flush. `scale`: the frame budget's current render scale (1 = full).
    * `drawnScale`: the render scale of the last frame drawn (`scale` is the one the next frame gets);
    * `strips`: how many animation frames the last whole frame was drawn over (idle, slow frames);
-   * `stripsForMs`: the whole frame's cost (ms) the frame loop estimated for that frame's last strip (which `strips` was reckoned from);
+   * `stripsForMs`: the whole frame's cost (ms) the frame loop estimated at that frame's last strip,
+   * which `strips` was reckoned from;
    * `frameMs`: what a whole frame costs; `shownVersion`: the program version (programVersion()) of
    * the last whole frame on the canvas.
    */

@@ -84,7 +84,7 @@ export function referenceUniforms(mode: ReferenceMode, n: number, masked = false
 /** The parameters a reference draws with: the shaded image, and for `reference` the best sampler. */
 export function referenceParams(mode: ReferenceMode, params: Readonly<ParamValues>): ParamValues {
   const view = params.view === 'noise' || params.view === undefined ? 'shaded' : params.view;
-  return mode === 'brute' ? { ...params, view, quality: mode } : { ...params, view, quality: mode, filter: 'mipmap', aniso: REFERENCE_ANISO };
+  return mode === 'brute' ? { ...params, view } : { ...params, view, filter: 'mipmap', aniso: REFERENCE_ANISO };
 }
 
 /** The reference variant of a technique; instrumented only where its view reads the instrumentation. */

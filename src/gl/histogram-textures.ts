@@ -1,6 +1,7 @@
-// GL side of histogram-preserving tiling: from a channel's image read back (gl/textures.ts readTexture, level 0, so shipped
-// textures and user images alike, whatever their file format was), upload the Gaussianised texture
-// (RGBA8, full mip chain) and the inverse table (RGBA16F, filtered between entries and levels).
+// GL side of histogram-preserving tiling: from a channel's image read back (readTexture in
+// gl/textures.ts: level 0, so shipped textures and user images alike, whatever their file format
+// was), upload the Gaussianised texture (RGBA8, full mip chain) and the inverse table (RGBA16F,
+// filtered between entries and levels).
 import type { GL } from './context';
 import type { GpuTexture } from './textures';
 import type { HistogramTables } from '../tiling/histogram';

@@ -1,5 +1,6 @@
-// Textures: decode (URL or user file) -> upload with a full mip chain; read level 0 back; float mip chains (the reference's linear-light copies);
-// sampler objects for the filter and anisotropy settings. Only GL code here.
+// Textures: decode (URL or user file) -> upload with a full mip chain; read level 0 back; upload a
+// float mip chain (the reference's linear-light copies); the mip-level debug texture; sampler
+// objects for the filter and anisotropy settings. Only GL code here.
 import type { GL } from './context';
 import { mipColor, mipLevelCount, mipLevelSize } from '../mip-levels';
 

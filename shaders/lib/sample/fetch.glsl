@@ -17,9 +17,9 @@
 #define SAMPLE_FETCH
 #include "../common/globals.glsl"
 
-// A ground truth with reflight=linear binds the material as a linear-light copy (src/linear-light.ts: texels decoded
-// with pow 2.2, mips averaged in linear light, alpha + 2 as its mark); what the filter returns is
-// encoded again, so the technique's code sees display-encoded colour as everywhere else.
+// A ground truth with reflight=linear binds the material as a linear-light copy (src/linear-light.ts:
+// texels decoded with pow 2.2, mips averaged in linear light, alpha + 2 as its mark); what the filter
+// returns is encoded again, so the technique's code sees display-encoded colour as everywhere else.
 vec4 fetchEncoded(vec4 t) {
 #ifdef LAB_REFERENCE
     if (t.a >= 1.5) return vec4(pow(max(t.rgb, 0.0), vec3(1.0 / 2.2)), t.a - 2.0);
