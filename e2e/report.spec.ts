@@ -20,8 +20,15 @@ test('the report runs at the small size and its numbers are sane', async ({ page
   const before = digest(COMMITTED);
   const out = mkdtempSync(join(tmpdir(), 'lab-report-'));
   try {
-    const r = await runReport(page, QUICK);
+    const lines: string[] = [];
+    const r = await runReport(page, QUICK, (l) => lines.push(l));
     const d = r.data;
+    // the CLI's progress: a start and an end line per step, and in the long cost table a line per
+    // technique's reference as it is done (from the page's console)
+    expect(lines.filter((l) => /^table \(all techniques, with references\)(:| …)/.test(l))).toHaveLength(2);
+    for (const [i, t] of TECHNIQUES.entries()) {
+      expect(lines, `a progress line for ${t.slug}'s reference`).toContainEqual(expect.stringMatching(new RegExp(`^  reference ${i + 1}/${TECHNIQUES.length}, ${t.slug}: [0-9.]+ s`)));
+    }
     const md = readFileSync(writeReport(out, r), 'utf8');
     expect(d.renderer).toMatch(/SwiftShader|ANGLE/);
     expect(d.table.method).toBe('timer-query');

@@ -1,8 +1,12 @@
 // How converged the ground-truth reference is: node scripts/reference-check.mjs [--size WxH] [--n N]
 //   [--brute N] [--techniques a,b] [--refine L] [--light encoded|linear] [--crops horizon,object] [--no-self] [--no-bias]
+//   [--timing]
 // Prints, per technique, the reference at N/2 against N (orbit view; whole image and textured
 // pixels away from silhouettes), then the reference against brute force at a high count on a
-// 64x64 crop at the horizon and one on an object. Starts its own Vite dev server (as the report).
+// 64x64 crop at the horizon and one on an object. With --timing only: what the report's cost table
+// spends on references, per technique with the table's parameters, brute force at N without an
+// estimate (the report's reference before the refined one) against the default refined reference.
+// Starts its own Vite dev server (as the report).
 import { createServer } from 'vite';
 import { chromium } from 'playwright-core';
 import { GPU_ARGS, chromiumPath } from './chromium.mjs';
@@ -18,6 +22,7 @@ const only = arg('techniques', '');
 const refine = arg('refine', undefined); // refinement levels (the page's default when not given)
 const light = arg('light', undefined); // reflight: how the reference averages (the page's default when not given)
 const cropNames = arg('crops', 'horizon,object').split(',');
+const timing = process.argv.includes('--timing');
 
 const server = await createServer({ server: { port: 0, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'error' });
 await server.listen();
@@ -30,7 +35,7 @@ try {
   await page.waitForFunction(() => window.lab !== undefined);
   await page.evaluate(() => window.lab.ready);
   await page.evaluate("import('/src/report/page-reference.ts').then((m) => { window.__ref = m; })");
-  const slugs = process.argv.includes('--no-self') ? [] : only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
+  const slugs = timing || process.argv.includes('--no-self') ? [] : only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
   // each technique with its own channels: a switch carries same-named values over (triplanar's
   // iChannel1, the stones normal map, would otherwise become tiling-virtual's index texture)
   const channels = await page.evaluate(() =>
@@ -39,12 +44,25 @@ try {
   const extra = Object.fromEntries(
     Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}), ...(refine === undefined ? {} : { refine: Number(refine) }), ...(light === undefined ? {} : { reflight: light }) }]),
   );
-  console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`}${light === undefined ? '' : `, reflight=${light}`} (PSNR dB)`);
+  if (timing) {
+    const all = only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
+    console.log(`the cost table's references, ${width}x${height}, orbit view, N=${n}: brute force without an estimate against the refined reference with its N/2 (s)`);
+    let brute = 0;
+    let refined = 0;
+    for (const s of all) {
+      const [r] = await page.evaluate(([s, n, ch]) => window.__ref.referenceTimes(window.lab, [s], n, ch), [s, n, channels]);
+      brute += r.brute;
+      refined += r.refined;
+      console.log(`  ${r.technique.padEnd(18)} brute ${r.brute.toFixed(1).padStart(6)}  refined ${r.refined.toFixed(1).padStart(6)}  (${(r.refined / r.brute).toFixed(2)}x; refined ${r.refinedPixels.map((l) => `${l.pixels} px at ${l.n}`).join(', ') || 'none'})`);
+    }
+    console.log(`  ${'all'.padEnd(18)} brute ${brute.toFixed(1).padStart(6)}  refined ${refined.toFixed(1).padStart(6)}  (${(refined / brute).toFixed(2)}x)`);
+  }
+  if (!timing) console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`}${light === undefined ? '' : `, reflight=${light}`} (PSNR dB)`);
   for (const s of slugs) {
     const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
     console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s; refined ${r.refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ') || 'none'})`);
   }
-  if (!process.argv.includes('--no-bias')) {
+  if (!timing && !process.argv.includes('--no-bias')) {
     // GL rows count from the bottom: the horizon band of the orbit view, and the sphere
     const crops = { horizon: [Math.round(width * 0.1), Math.round(height * 0.62), 64, 64], object: [Math.round(width * 0.42), Math.round(height * 0.3), 64, 64] };
     for (const [name, crop] of Object.entries(crops).filter(([name]) => cropNames.includes(name))) {

@@ -7,12 +7,11 @@ import { cpus, loadavg, release, totalmem, type } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
 import type { Measurement } from '../app/measure';
-import { TILING } from '../registry/tiling';
 import { THRESHOLDS } from './claims';
 import { keepGpuSection, reportMarkdown } from './markdown';
 // @ts-expect-error: plain ES module shared with the GPU report script, no type declarations
 import { annotateClaims, annotateRepetition } from '../../scripts/gpu/gpu-section.mjs';
-import { BLEND_KS, REPEAT, type ReportData, type ReportImage, type ReportOptions, REPORT_TIME, TILING_METHODS, VIEWS, type ViewName } from './types';
+import { BLEND_KS, PROGRESS_PREFIX, REPEAT, type ReportData, type ReportImage, type ReportOptions, REPORT_TIME, TABLE_PARAMS, TILING_METHODS, VIEWS, type ViewName } from './types';
 
 export interface Shot extends ReportImage {
   png: Buffer;
@@ -51,13 +50,6 @@ async function set(page: Page, technique: string, params: Record<string, unknown
   await page.evaluate(([t, p, c]) => window.lab?.set({ technique: t as string, params: p as Record<string, unknown>, compare: c as string | null }), [technique, params, compare] as const);
 }
 
-/** Parameters the table sets beyond the current view: ray-differentials over the whole frame. */
-// the tiling methods on the objects as dominant planes: one evaluation per pixel, so the table shows
-// each method's own cost (the default biplanar blend doubles it in the objects' blend bands)
-const TABLE_PARAMS = {
-  'ray-differentials': { left: 'same' },
-  ...Object.fromEntries(TILING.map((t) => [t.slug, { objects: 'dominant' }])),
-};
 
 /** The images of the report: fixed views, canvas screenshots (the reference: its pixels as a PNG). */
 const IMAGES: { file: string; caption: string; technique: string; params: Record<string, unknown>; compare?: string }[] = [
@@ -108,6 +100,19 @@ export async function runReport(page: Page, o: ReportOptions, log: Log = () => {
     log(`${name}: ${((Date.now() - s) / 1000).toFixed(1)} s`);
     return r;
   };
+  // the long steps say how far they are: the page's measuring code logs a line per reference
+  const onConsole = (m: { text(): string }): void => {
+    if (m.text().startsWith(PROGRESS_PREFIX)) log(`  ${m.text().slice(PROGRESS_PREFIX.length)}`);
+  };
+  page.on('console', onConsole);
+  try {
+    return await measureAll(page, o, step, t0, loadBefore);
+  } finally {
+    page.off('console', onConsole);
+  }
+}
+
+async function measureAll(page: Page, o: ReportOptions, step: <T>(name: string, f: () => Promise<T>) => Promise<T>, t0: number, loadBefore: number): Promise<RunResult> {
   await step('open', () => open(page, o));
   const renderer = await page.evaluate(() => window.lab?.renderer() ?? '');
   const settings = await page.evaluate(() => {

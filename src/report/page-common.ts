@@ -3,11 +3,17 @@
 import type { Lab } from '../app/lab-api';
 import { formatError } from '../shaders/errors';
 import { type Mask, and, channel, dilate, edgeMask, maskOf, not } from '../../e2e/images';
+import { PROGRESS_PREFIX } from './types';
 
 export interface Img {
   width: number;
   height: number;
   data: Uint8Array;
+}
+
+/** A progress line of a long step: the report's CLI prints it (driver.ts reads the page's console). */
+export function progress(line: string): void {
+  console.info(`${PROGRESS_PREFIX}${line}`);
 }
 
 /** Show a technique with these parameters (over a fixed view) and return the canvas. */

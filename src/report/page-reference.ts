@@ -7,7 +7,7 @@ import type { Crop } from '../app/reference';
 import { psnr } from '../metrics/image-metrics';
 import { interiorMask, show } from './page-common';
 import { regionMetrics } from './regions';
-import { VIEWS } from './types';
+import { TABLE_PARAMS, VIEWS } from './types';
 
 export interface SelfAgreement {
   technique: string;
@@ -80,4 +80,32 @@ export async function bias(lab: Lab, technique: string, crop: Crop, n: number, b
     bruteFloor: psnr(c(brute.noise?.image), c(brute.data)),
     meanDiff: meanRgb(c(ref.data)) - meanRgb(c(brute.data)),
   };
+}
+
+export interface ReferenceTime {
+  technique: string;
+  /** Seconds for brute force at N x N without an estimate: the reference the report drew before the refined one. */
+  brute: number;
+  /** Seconds for the reference as the report draws it now: N x N and N/2, refined. */
+  refined: number;
+  refinedPixels: { n: number; pixels: number }[];
+}
+
+/**
+ * What the cost table's references cost, before and after the refined reference: each technique
+ * with the table's parameters (TABLE_PARAMS), orbit view, brute force without an estimate against
+ * the default reference, one after the other in one page. `channels`: each technique's own channel
+ * defaults (a switch carries same-named values over).
+ */
+export async function referenceTimes(lab: Lab, slugs: string[], n: number, channels: Record<string, Record<string, unknown>> = {}): Promise<ReferenceTime[]> {
+  const out: ReferenceTime[] = [];
+  for (const slug of slugs) {
+    await show(lab, slug, { ...VIEWS.orbit, view: 'shaded', samples: n, ...(channels[slug] ?? {}), ...(TABLE_PARAMS[slug] ?? {}) });
+    const t0 = performance.now();
+    await lab.reference({ samples: n, quality: 'brute', noise: false });
+    const t1 = performance.now();
+    const r = await lab.reference({ samples: n });
+    out.push({ technique: slug, brute: (t1 - t0) / 1000, refined: (performance.now() - t1) / 1000, refinedPixels: r.noise?.refined ?? [] });
+  }
+  return out;
 }

@@ -5,7 +5,7 @@
 // compute region metrics; pixels never leave the page, only numbers (and two PNGs) come back.
 import type { Lab } from '../app/lab-api';
 import { psnr, ssim } from '../metrics/image-metrics';
-import { interiorMask, paramKey, pngDataUrl, references, show } from './page-common';
+import { interiorMask, paramKey, pngDataUrl, progress, references, show } from './page-common';
 import { regionMetrics } from './regions';
 import { type Region, type ReportData, VIEWS } from './types';
 
@@ -20,6 +20,9 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
   const { width: w, height: h } = await show(lab, 'triplanar', { ...VIEWS.orbit, view: 'shaded', k: 8 });
   const interior = interiorMask(lab, w, h);
   const regions: Record<string, Region> = {};
+  // the timed draws come first, then one reference per technique: a line for each as it is done
+  let last = performance.now();
+  progress(`timing ${slugs.length} techniques, ${draws} draws each, then their references`);
   const measurement = await lab.measure({
     techniques: slugs,
     draws,
@@ -28,6 +31,10 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
     onReference: (slug, p, img, ref) => {
       references.set(slug, { key: paramKey(p), data: ref.data, half: ref.noise?.image });
       regions[slug] = regionMetrics(img, ref.data, w, h, interior, ref.noise?.image);
+      const now = performance.now();
+      const refined = ref.noise?.refined.map((l) => `${l.pixels} px at ${l.n}×${l.n}`).join(', ');
+      progress(`reference ${Object.keys(regions).length}/${slugs.length}, ${slug}: ${((now - last) / 1000).toFixed(1)} s${refined ? ` (refined ${refined})` : ''}`);
+      last = now;
     },
   });
   return { measurement, interior: regions };

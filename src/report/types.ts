@@ -2,6 +2,7 @@
 // arrays), so it crosses page.evaluate and can be rendered to Markdown by a pure function.
 import type { Measurement } from '../app/measure';
 import type { RepetitionData } from './repetition-types';
+import { TILING } from '../registry/tiling';
 
 /** Which fixed views the report renders; values are lab parameters. */
 export const VIEWS = {
@@ -20,6 +21,17 @@ export const REPORT_TIME = 2;
 export const BLEND_KS = [2, 4, 8, 16, 32] as const;
 export const TILING_METHODS = ['tiling-offset', 'tiling-voronoi', 'tiling-virtual'] as const;
 export const REPEAT = 'tiling-repeat';
+
+/** Parameters the table sets beyond the current view: ray-differentials over the whole frame. */
+// the tiling methods on the objects as dominant planes: one evaluation per pixel, so the table shows
+// each method's own cost (the default biplanar blend doubles it in the objects' blend bands)
+export const TABLE_PARAMS: Record<string, Record<string, unknown>> = {
+  'ray-differentials': { left: 'same' },
+  ...Object.fromEntries(TILING.map((t) => [t.slug, { objects: 'dominant' }])),
+};
+
+/** A console line of the page that starts with this is a progress line of the report's CLI. */
+export const PROGRESS_PREFIX = 'report-progress: ';
 
 export interface ReportOptions {
   width: number;
