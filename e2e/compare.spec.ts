@@ -171,7 +171,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   test.setTimeout(300_000);
   const [w, h] = [160, 90];
   await openLab(page, `technique=tiling-hex&t=2&samples=4&size=${w}x${h}`);
-  const r = await page.evaluate(async (threshold) => {
+  const r = await page.evaluate(async ([threshold, w]) => {
     const lab = window.lab;
     if (!lab) throw new Error('no lab');
     const plain = await lab.reference({ refine: 0 });
@@ -180,33 +180,45 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     const two = await lab.reference({ refine: 2 });
     const quiet = await lab.reference({ noise: false }); // the page's default, refine 2: refined all the same
     const half = plain.noise?.image ?? new Uint8Array(0);
-    // the rule: a pixel is drawn again where N/2 and N differ by REFINE_THRESHOLD levels or more in a channel
+    // the rule: a 2x2 quad (from even x, y) is drawn again where N/2 and N differ by
+    // REFINE_THRESHOLD levels or more in a channel at one of its pixels
     const diff = (a: Uint8Array, b: Uint8Array, p: number) => Math.max(...[0, 1, 2].map((c) => Math.abs((a[4 * p + c] ?? 0) - (b[4 * p + c] ?? 0))));
+    const quadOf = (p: number) => {
+      const [x, y] = [(p % w) & ~1, Math.floor(p / w) & ~1];
+      return [0, 1, w, w + 1].map((d) => y * w + x + d);
+    };
     let masked = 0;
+    let own = 0; // pixels over the threshold themselves
     let wrong = 0;
     const px = plain.data.length / 4;
     for (let p = 0; p < px; p++) {
-      const m = diff(half, plain.data, p) >= threshold;
+      const m = quadOf(p).some((q) => diff(half, plain.data, q) >= threshold);
       if (m) masked++;
+      if (diff(half, plain.data, p) >= threshold) own++;
       // drawn again: the 2N image, and N becomes the estimate's coarser one; elsewhere both as they were
       const [ref, coarser] = m ? [fine.data, plain.data] : [plain.data, half];
       if (diff(one.data, ref, p) !== 0 || diff(one.noise?.image ?? new Uint8Array(0), coarser, p) !== 0) wrong++;
     }
     const pair = (x: { data: Uint8Array; noise?: { image: Uint8Array } }) => [Array.from(x.noise?.image ?? []), Array.from(x.data)];
     const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === two.data[i]);
-    return { quietSame, px, masked, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
-  }, REFINE_THRESHOLD);
+    return { quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
+  }, [REFINE_THRESHOLD, w] as const);
   expect(r.masked, `${r.masked} of ${r.px} pixels`).toBeGreaterThan(0);
-  expect(r.masked).toBeLessThan(r.px / 2); // a small part of the image: the horizon band and the edges
+  // a part of the image (the horizon band and the edges: 9500 of 14400 pixels at this small size,
+  // from 5856 over the threshold), their quads: up to 4 pixels for one
+  expect(r.masked).toBeLessThan(r.px);
+  expect(r.masked).toBeGreaterThan(r.own);
+  expect(r.masked).toBeLessThanOrEqual(4 * r.own);
   expect(r.wrong, 'pixels that are not what the rule says').toBe(0);
   expect(r.quietSame, 'lab.reference({ noise: false }) is the refined image, without its estimate').toBe(true);
   expect(r.one).toEqual([{ n: 8, pixels: r.masked }]);
   expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });
   expect(r.two?.[1]?.n).toBe(16);
   expect(r.two?.[1]?.pixels ?? Infinity).toBeLessThan(r.masked); // only where N and 2N still disagree
-  // each level lowers the estimate: measured here 35.3, 42.4, 46.6 dB (160x90, N = 4; 5856 then 1922 pixels of 14400 refined)
+  // each level lowers the estimate: measured here 35.3, 42.1, 46.6 dB (160x90, N = 4; 9500 then 4672 pixels of 14400 refined)
   const floors = r.pairs.map(([a = [], b = []]) => psnrOf(new Uint8Array(a), new Uint8Array(b)));
   const [f0 = 0, f1 = 0, f2 = 0] = floors;
+  console.log(`refinement, tiling-hex 160x90, N = 4: floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB at 0, 1, 2 levels; ${JSON.stringify(r.two)} refined of ${r.px} (${r.own} over the threshold)`);
   expect(f1, `floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB`).toBeGreaterThan(f0 + 2);
   expect(f2).toBeGreaterThan(f1 + 2);
   // the page's reference view refines alike: its bar says so, and it ends on lab.reference's image

@@ -247,7 +247,10 @@ describe('Compositor', () => {
     // each of the N x N rays filters its 1/N share of the pixel
     expect(strips.every((s) => s.target === 'target0' && s.uniforms.u_footprint === 1 / n && s.uniforms.u_refN === n)).toBe(true);
     expect(strips.map((s) => s.uniforms.iTime)).toEqual(Array<number>(frames).fill(1));
-    expect(strips[0]?.scissor).toEqual([0, h - rows, 200, rows]); // the top strip first
+    const top = h - (frames - 1) * rows; // strips from multiples of their (even) height: the top one is short
+    expect(top).toBeGreaterThan(0);
+    expect(strips[0]?.scissor).toEqual([0, h - top, 200, top]); // the top strip first
+    expect(strips.slice(1).every((s) => (s.scissor?.[1] ?? 1) % rows === 0 && s.scissor?.[3] === rows)).toBe(true);
     expect(strips.map((s) => s.scissor?.[3] ?? 0).reduce((a, b) => a + b, 0)).toBe(h);
     // the plain image under the strips, once, before the first strip
     expect(drawn[0]).toMatchObject({ program: 'A', target: 'target0', scissor: undefined });
@@ -339,17 +342,18 @@ describe('Compositor', () => {
     drawn.length = 0;
     expect(compositor.draw()).toBe(false);
     const level1 = drawn.filter((d) => d.program === 'triplanar:ref');
-    expect(level1).toHaveLength(1); // two pixels: one strip
+    expect(level1).toHaveLength(1); // two quads: one strip
     expect(level1[0]).toMatchObject({ target: 'target0', uniforms: expect.objectContaining({ u_refN: 2 * n, u_refMasked: true, u_footprint: 1 / (2 * n) }) });
-    // the strip spans the rows of the two pixels, the mask says which
-    expect(level1[0]?.scissor).toEqual([0, 3, w, 13]);
+    // the strip spans the rows of the two pixels' 2x2 quads, the mask says which: all of both quads
+    expect(level1[0]?.scissor).toEqual([0, 2, w, 14]);
     const bytes = (masks[0]?.texture as unknown as { bytes: Uint8Array }).bytes;
-    expect([...bytes.keys()].filter((p) => bytes[p] !== 0)).toEqual([3 * w + 5, 15 * w + 30]);
+    const quad = (x: number, y: number) => [y * w + x, y * w + x + 1, (y + 1) * w + x, (y + 1) * w + x + 1];
+    expect([...bytes.keys()].filter((p) => bytes[p] !== 0)).toEqual([...quad(4, 2), ...quad(30, 14)]);
     expect(level1[0]?.mask).toBe(masks[0]?.texture);
     // the N/2 image now holds N's pixels where they are drawn again: the estimate becomes |R(N) - R(2N)|
     expect(images.get('target1')?.[px(5, 3)]).toBe(100);
     expect(images.get('target1')?.[px(10, 10) + 1]).toBe(102); // not refined: still N/2
-    expect(referenceProgress.label).toBe('refining 2 pixels at 8×8 rays');
+    expect(referenceProgress.label).toBe('refining 8 pixels at 8×8 rays');
     // the 2N draw changed one of them by 4 levels (still disagreeing), the other by 1 (settled)
     images.get('target0')?.set([104], px(5, 3));
     images.get('target0')?.set([101], px(30, 15));
@@ -357,9 +361,9 @@ describe('Compositor', () => {
     expect(compositor.draw()).toBe(false);
     expect(masks[0]?.disposed).toBe(true);
     const level2 = drawn.filter((d) => d.program === 'triplanar:ref');
-    expect(level2.map((d) => [d.uniforms.u_refN, d.scissor])).toEqual([[4 * n, [0, 3, w, 1]]]);
+    expect(level2.map((d) => [d.uniforms.u_refN, d.scissor])).toEqual([[4 * n, [0, 2, w, 2]]]);
     const bytes2 = (masks[1]?.texture as unknown as { bytes: Uint8Array }).bytes;
-    expect([...bytes2.keys()].filter((p) => bytes2[p] !== 0)).toEqual([3 * w + 5]);
+    expect([...bytes2.keys()].filter((p) => bytes2[p] !== 0)).toEqual(quad(4, 2));
     // two levels asked for: done, and it holds
     drawn.length = 0;
     expect(referenceProgress.active).toBe(true); // between the levels too

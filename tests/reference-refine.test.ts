@@ -21,7 +21,7 @@ const set = (px: Uint8Array, w: number, x: number, y: number, c: number, v: numb
 const masked = (m: { bytes: Uint8Array }) => [...m.bytes.keys()].filter((p) => m.bytes[p] !== 0);
 
 describe('reference refinement', () => {
-  it('masks the pixels whose estimate reaches the threshold in any channel, only among those the last level drew', () => {
+  it('masks the 2x2 quads holding a pixel whose estimate reaches the threshold in any channel, only among the pixels the last level drew', () => {
     const [w, h] = [8, 4];
     const data = rgba(w, h, 50);
     const coarser = rgba(w, h, 50);
@@ -30,13 +30,23 @@ describe('reference refinement', () => {
     set(coarser, w, 3, 2, 1, 50 + REFINE_THRESHOLD - 1); // below: out
     set(coarser, w, 4, 3, 3, 0); // alpha is not colour: out
     const first = refinementMask(w, h, data, coarser);
-    expect(masked(first)).toEqual([1, w + 2]);
-    expect(first.count).toBe(2);
-    expect([...first.perRow]).toEqual([1, 1, 0, 0]);
-    // the next level: only pixels the first drew, however much the others disagree
+    // (1, 0) brings its quad at (0, 0), (2, 1) the one at (2, 0): all four pixels of each
+    expect(masked(first)).toEqual([0, 1, 2, 3, w, w + 1, w + 2, w + 3]);
+    expect(first.count).toBe(8);
+    expect([...first.perRow]).toEqual([4, 4, 0, 0]);
+    // the next level: only pixels the first drew, however much the others disagree; a quad-mate
+    // the last level did not draw stays out (its N/2 and N would not be the pair of its estimate)
     const eligible = new Uint8Array(w * h);
-    eligible[w + 2] = 255;
-    expect(masked(refinementMask(w, h, data, coarser, eligible))).toEqual([w + 2]);
+    eligible[w + 2] = eligible[3] = eligible[6] = 255;
+    expect(masked(refinementMask(w, h, data, coarser, eligible))).toEqual([3, w + 2]);
+    // an odd size: the last column and row are quads of their own
+    const [ow, oh] = [3, 3];
+    const od = rgba(ow, oh, 9);
+    const oc = rgba(ow, oh, 9);
+    set(oc, ow, 2, 2, 0, 90);
+    expect(masked(refinementMask(ow, oh, od, oc))).toEqual([8]);
+    set(oc, ow, 1, 0, 0, 90);
+    expect(masked(refinementMask(ow, oh, od, oc))).toEqual([0, 1, 3, 4, 8]);
   });
 
   it('applies a level: where drawn again, the reference so far becomes the coarser image and the finer one the reference', () => {
@@ -62,6 +72,16 @@ describe('reference refinement', () => {
     expect(band.map(([, r]) => r).reduce((a, b) => a + b, 0)).toBe(50);
     // one pixel in every tenth row: few pixels, so one strip from the first such row to the last
     expect(passStrips(w, h, n, 0, h, pixelMask(w, h, (p) => p % (10 * w) === 7))).toEqual([[0, 191]]);
+    // a strip of a mask ends only below an even row: no 2x2 quad drawn in two strips
+    const full = passStrips(w, h, 32, 0, h, pixelMask(w, h, () => true));
+    expect(full.length).toBeGreaterThan(10);
+    expect(full.every(([y]) => y % 2 === 0)).toBe(true);
+    // plain strips: an even number of rows, from even rows, a crop from an odd row first to the next
+    expect(step % 2).toBe(0);
+    const crop = passStrips(w, h, n, 7, 50);
+    expect(crop[0]).toEqual([7, step - 7 % step]);
+    expect(crop.slice(1).every(([y]) => y % step === 0)).toBe(true);
+    expect(crop.map(([, r]) => r).reduce((a, b) => a + b, 0)).toBe(50);
   });
 
   it('checks the levels asked for: 0..3, the page\'s `refine` by default', () => {

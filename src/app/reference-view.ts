@@ -202,7 +202,9 @@ export class ReferenceView {
 
   private step(s: Strips, call: DrawCall, h: number, n: number): void {
     if (!s.target) return;
-    const y = Math.max(0, s.row - referenceStripRows(h, n));
+    // top down, each strip's bottom at a multiple of the (even) step: no 2x2 quad cut in two (passStrips)
+    const step = referenceStripRows(h, n);
+    const y = Math.max(0, Math.ceil(s.row / step) * step - step);
     this.deps.drawer.draw(call, s.target.framebuffer, [0, y, call.width, s.row - y]);
     s.row = y;
     stepProgress(++this.strip, this);

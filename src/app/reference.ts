@@ -13,8 +13,12 @@
 // (stratified sampling of edges and of the filter's shape), |R(N/2) - R(N)| >= |R(N) - truth|
 // wherever the convergence is monotone, so it is a conservative floor, at 1/4 of the cost.
 // Refinement (`refine` levels, reference mode only; see refine() below): where that estimate is
-// REFINE_THRESHOLD levels or more the pixel is drawn again at 2N, then at 4N where N and 2N still
-// disagree; the estimate there is the last two levels'. Unlike the footprint rule tried before
+// REFINE_THRESHOLD levels or more the pixel's 2x2 quad is drawn again at 2N, then at 4N where N and
+// 2N still disagree; the estimate there is the last two levels'. Whole quads: the GPU runs them
+// anyway, and a per-pixel rule leaves the pixels whose N/2 and N agreed by chance at N with an
+// estimate the selection made small (session 18: against N = 64 on a horizon crop, per pixel
+// 37.8 / 41.6 / 43.5 dB for tiling-virtual / hex / histogram with floors of 46.4 / 48.4 / 49.1;
+// per quad 42.0 / 46.7 / 48.6 with floors of 44.5 / 47.1 / 48.0). Unlike the footprint rule tried before
 // (below), the estimate picks only the pixels whose error is large, ~10% of a tiling method's image
 // and ~1% of triplanar's. Where the error shrinks more slowly than 1/N (tiling methods at the horizon:
 // ~N^-0.9, +5.5 dB per doubling, measured in session 14), the last pair's difference understates the
@@ -61,7 +65,9 @@ const REFERENCE_FRAME_COST = 4;
 export const REFERENCE_ANISO = 16;
 
 /** Rows of one reference strip for an image `height` rows high at N x N rays per pixel. */
-export const referenceStripRows = (height: number, n: number): number => Math.max(1, Math.round((height * REFERENCE_FRAME_COST) / (n * n)));
+// an even number, and strips start on even rows (passStrips): a GPU runs a 2x2 quad's pixels together,
+// so a quad cut by a strip's edge would run its rays twice (N = 64 brute force, one row a strip: 2x)
+export const referenceStripRows = (height: number, n: number): number => 2 * Math.max(1, Math.round((height * REFERENCE_FRAME_COST) / (2 * n * n)));
 
 /** The reference mode of a parameter set, if its quality asks for one. */
 export function referenceMode(params: Readonly<ParamValues>): ReferenceMode | undefined {
@@ -166,7 +172,7 @@ export interface ReferenceImage {
 export type Crop = readonly [number, number, number, number];
 
 /** Strips of an image `height` rows high (or of its crop) at N x N rays. */
-const stripCount = (height: number, n: number, crop?: Crop): number => Math.ceil((crop?.[3] ?? height) / referenceStripRows(height, n));
+const stripCount = (height: number, n: number, crop?: Crop): number => passStrips(0, height, n, crop?.[1] ?? 0, crop?.[3] ?? height).length;
 
 interface Pass {
   mode: ReferenceMode;
@@ -207,13 +213,19 @@ export function pixelMask(width: number, height: number, include: (p: number) =>
 /**
  * Row ranges [y, rows] of the strips of a pass: of plain rows, or for a mask strips of about the
  * same number of rays, each from a row with a masked pixel to the last such row it takes (rows
- * without one cost nothing: their pixels run no ray).
+ * without one cost nothing: their pixels run no ray), split only above an odd row, so that no 2x2
+ * quad is drawn in two strips (each would run all four of its pixels' rays).
  */
 export function passStrips(width: number, height: number, n: number, y0: number, rows: number, mask?: PixelMask): [number, number][] {
   const step = referenceStripRows(height, n);
   const out: [number, number][] = [];
   if (!mask) {
-    for (let y = y0; y < y0 + rows; y += step) out.push([y, Math.min(step, y0 + rows - y)]);
+    // boundaries at multiples of the (even) step: a crop from an odd row starts with a short strip
+    for (let y = y0; y < y0 + rows; ) {
+      const end = Math.min(y0 + rows, (Math.floor(y / step) + 1) * step);
+      out.push([y, end - y]);
+      y = end;
+    }
     return out;
   }
   const budget = step * width; // pixels of a plain strip
@@ -223,7 +235,7 @@ export function passStrips(width: number, height: number, n: number, y0: number,
   for (let y = y0; y < y0 + rows; y++) {
     const c = mask.perRow[y] ?? 0;
     if (c === 0) continue;
-    if (start >= 0 && load + c > budget) {
+    if (start >= 0 && load + c > budget && y % 2 === 0) {
       out.push([start, last + 1 - start]);
       start = -1;
     }
@@ -344,11 +356,19 @@ export interface Refinement {
 }
 
 /**
- * The pixels of the next refinement level: where the estimate |coarser - data| is REFINE_THRESHOLD
- * or more, among the pixels the previous level drew (`eligible`; all at the first).
+ * The pixels of the next refinement level: every pixel of each 2x2 quad (even x and y at its
+ * corner) that holds one whose estimate |coarser - data| is REFINE_THRESHOLD or more, among the
+ * pixels the previous level drew (`eligible`; all at the first). Whole quads, because a GPU runs a
+ * quad's four pixels together (MAIN_REFERENCE runs the rays in all four for their derivatives): its
+ * other three pixels come at no cost, and drawn again at 2N their estimate is that of N against 2N.
  */
 export function refinementMask(width: number, height: number, data: Uint8Array, coarser: Uint8Array, eligible?: Uint8Array): PixelMask {
-  return pixelMask(width, height, (p) => (eligible === undefined || eligible[p] !== 0) && maxDiff(coarser, data, p) >= REFINE_THRESHOLD);
+  const may = (p: number): boolean => eligible === undefined || eligible[p] !== 0;
+  const qw = Math.ceil(width / 2);
+  const quad = (p: number): number => (Math.floor(p / width) >> 1) * qw + ((p % width) >> 1);
+  const hit = new Uint8Array(qw * Math.ceil(height / 2));
+  for (let p = 0; p < width * height; p++) if (may(p) && maxDiff(coarser, data, p) >= REFINE_THRESHOLD) hit[quad(p)] = 1;
+  return pixelMask(width, height, (p) => hit[quad(p)] === 1 && may(p));
 }
 
 /** A level drawn: at its pixels the reference so far becomes the coarser image, and `fine` the reference. */

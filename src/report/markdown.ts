@@ -53,9 +53,9 @@ function method(d: ReportData): string[] {
       'pixel (`textureGrad` with the analytic footprint divided by N, trilinear, the highest anisotropy): the shares tile the pixel, so N only ' +
       'has to resolve edges and the filter\'s shape, not the hundreds of texels a horizon pixel covers. Deliberately imperfect paths take their ' +
       'correct form there (`texture()` lookups and hardware or quad footprints become the analytic `textureGrad`), so variants of one technique ' +
-      'share one reference. Then it **refines** (`refine` levels, 2 by default): a pixel where the reference at N/2 and at N differ by ' +
+      'share one reference. Then it **refines** (`refine` levels, 2 by default): the 2×2 quad of a pixel where the reference at N/2 and at N differ by ' +
       `${REFINE_THRESHOLD} levels or more in a channel is drawn again at 2N, and at 4N where N and 2N still do; its estimate is then the last two ` +
-      'levels\' (`src/app/reference.ts`). `quality=brute` keeps the former mode, every fetch at the finest mip level, never refined. Convergence, triplanar, orbit view, ' +
+      'levels\' (`src/app/reference.ts`; whole quads, which the GPU runs together anyway: refining only the pixel leaves beside it those whose N/2 and N agreed by chance). `quality=brute` keeps the former mode, every fetch at the finest mip level, never refined. Convergence, triplanar, orbit view, ' +
       `${c.half}×${c.half} against ${c.n}×${c.n} rays (${refinedText(c.refined)}): reference PSNR ${db(c.psnr)} dB (away from silhouettes ${db(c.interiorPsnr)} dB) / SSIM ` +
       `${f4(c.ssim)}, ${c.seconds.toFixed(0)} s for all; brute force ${db(c.brute.psnr)} dB (${db(c.brute.interiorPsnr)} dB) / SSIM ` +
       `${f4(c.brute.ssim)}, ${c.brute.seconds.toFixed(0)} s.`,

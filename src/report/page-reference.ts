@@ -109,3 +109,42 @@ export async function referenceTimes(lab: Lab, slugs: string[], n: number, chann
   }
   return out;
 }
+
+export interface TruthError {
+  technique: string;
+  crop: Crop;
+  n: number;
+  truthN: number;
+  /** The reference at N (refined as the page's `refine` says) against the same reference at truthN, plain, on the crop. */
+  vsTruth: number;
+  /** What the reference's own floor (its last two levels) claims on the crop. */
+  floor: number;
+  /** The same two for the plain N x N reference (refine 0). */
+  plain: number;
+  plainFloor: number;
+  refined: { n: number; pixels: number }[];
+}
+
+/**
+ * How far the reference at N is from a converged one of the same mode (truthN x truthN rays, each
+ * filtering its 1/truthN share, on a crop), against what its floor says: where the floor is
+ * conservative, vsTruth >= floor (orbit view; `params` on top).
+ */
+export async function truthError(lab: Lab, technique: string, crop: Crop, n: number, truthN: number, params: Record<string, unknown> = {}): Promise<TruthError> {
+  const { width: w } = await show(lab, technique, { ...VIEWS.orbit, view: 'shaded', ...params });
+  const c = (px: Uint8Array | undefined): Uint8Array => cropOf(px ?? new Uint8Array(0), w, crop);
+  const truth = c((await lab.reference({ samples: truthN, refine: 0, crop, noise: false })).data);
+  const ref = await lab.reference({ samples: n, crop });
+  const plain = await lab.reference({ samples: n, refine: 0, crop });
+  return {
+    technique,
+    crop,
+    n,
+    truthN,
+    vsTruth: psnr(c(ref.data), truth),
+    floor: psnr(c(ref.noise?.image), c(ref.data)),
+    plain: psnr(c(plain.data), truth),
+    plainFloor: psnr(c(plain.noise?.image), c(plain.data)),
+    refined: ref.noise?.refined ?? [],
+  };
+}
