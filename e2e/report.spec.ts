@@ -26,6 +26,7 @@ test('the report runs at the small size and its numbers are sane', async ({ page
     // the CLI's progress: a start and an end line per step, and in the long cost table a line per
     // technique's reference as it is done (from the page's console)
     expect(lines.filter((l) => /^table \(all techniques, with references\)(:| …)/.test(l))).toHaveLength(2);
+    expect(lines).toContainEqual(expect.stringMatching(/^  timed draws: [0-9.]+ s$/));
     for (const [i, t] of TECHNIQUES.entries()) {
       expect(lines, `a progress line for ${t.slug}'s reference`).toContainEqual(expect.stringMatching(new RegExp(`^  reference ${i + 1}/${TECHNIQUES.length}, ${t.slug}: [0-9.]+ s`)));
     }

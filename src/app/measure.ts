@@ -101,6 +101,8 @@ export interface MeasureOptions {
    * lets a caller in the page (the report) add region metrics without rendering either again.
    */
   onReference?: (technique: string, params: Readonly<ParamValues>, image: Uint8Array, reference: ReferenceImage) => void;
+  /** Called once the timed draws are done, before the first reference (the report's progress). */
+  onTimed?: () => void;
 }
 
 
@@ -183,6 +185,7 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
       if (c) host.drawer.draw(c, target.framebuffer);
     });
     const times = (await timer.interleaved(draws, opts.draws ?? 15)).map(summarize);
+    opts.onTimed?.();
     const base = times[0] ?? summarize([]);
     const oneFetch = baseline ? times[all.findIndex((r) => r.tech.slug === baseline.slug)] : undefined;
     const n = Math.round(Number(scene.params.samples ?? 8));

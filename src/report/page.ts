@@ -28,6 +28,10 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
     draws,
     reference: true,
     params,
+    onTimed: () => {
+      progress(`timed draws: ${((performance.now() - last) / 1000).toFixed(1)} s`);
+      last = performance.now();
+    },
     onReference: (slug, p, img, ref) => {
       references.set(slug, { key: paramKey(p), data: ref.data, half: ref.noise?.image });
       regions[slug] = regionMetrics(img, ref.data, w, h, interior, ref.noise?.image);
