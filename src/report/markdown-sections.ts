@@ -21,6 +21,8 @@ export function costTable(d: ReportData): string[] {
     'Orbit view, every technique with its defaults except `ray-differentials` with `left=same` (the whole frame uses the chosen derivatives) ' +
       'and the `tiling-*` techniques with `objects=dominant` (one plane per pixel on the objects too, so each method costs its own fetch count; ' +
       'the default `objects=biplanar` runs the method twice in the objects\' blend bands). ' +
+      'All of them on one material, the scene\'s texture (iChannel0, the header\'s): a technique whose own default differs takes it ' +
+      '(`gradients`, whose default is `uv-checker`); the other channels (normal map, index texture) are each technique\'s own where its default differs. ' +
       '`gradients` defaults to `lookup=texture`: section 3 compares both lookups. The whole-image error against the reference includes the ' +
       'geometric aliasing of one ray per pixel at every silhouette and at the horizon, the same for all techniques; the last column leaves out ' +
       `pixels within 2 px of an object edge (${px} textured pixels remain), so only texture filtering differs there. ` +
