@@ -167,6 +167,8 @@ test('the reference converges where brute force does not: its noise in lab.refer
   expect(consoleErrors).toEqual([]);
 });
 
+const CROP = { x: 1, y: 1, width: 101, height: 67 };
+
 test('the reference refines where N/2 and N disagree: those pixels drawn again at 2N, the rest untouched, on the page as in lab.reference', async ({ page, consoleErrors }) => {
   test.setTimeout(300_000);
   const [w, h] = [160, 90];
@@ -230,18 +232,22 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   const shown = await captureCanvas(page);
   expect(same(shown, r.twoData), 'page reference vs lab.reference, refine 2').toBe(0);
   // and a PNG of it, in one draw and in tiles of 64 (each refines its own pixels alike)
-  const pngs = await page.evaluate(async () => {
+  const pngs = await page.evaluate(async (crop) => {
     const lab = window.lab;
     if (!lab) throw new Error('no lab');
     const b64 = async (b: Blob) => Buffer64(new Uint8Array(await b.arrayBuffer()));
     const Buffer64 = (u: Uint8Array) => btoa(Array.from(u, (c) => String.fromCharCode(c)).join(''));
-    return [await b64(await lab.screenshot()), await b64(await lab.screenshot({ tile: 64 }))];
-  });
+    // and a crop from an odd row and column, in tiles of 64 (tiles from odd rows: drawn over whole quads of the image)
+    return [await b64(await lab.screenshot()), await b64(await lab.screenshot({ tile: 64 })), await b64(await lab.screenshot({ tile: 64, crop }))];
+  }, CROP);
   for (const [i, b] of pngs.entries()) {
     const png = PNG.sync.read(Buffer.from(b, 'base64'));
+    const c = i === 2 ? CROP : { x: 0, y: 0, width: w, height: h };
+    expect([png.width, png.height]).toEqual([c.width, c.height]);
     let differ = 0;
-    for (let y = 0; y < h; y++) for (let x = 0; x < w * 4; x++) if (png.data[y * w * 4 + x] !== r.twoData[(h - 1 - y) * w * 4 + x]) differ++;
-    expect(differ, `bytes of the ${i === 0 ? 'one-draw' : 'tiled'} PNG that differ from lab.reference`).toBe(0);
+    for (let y = 0; y < c.height; y++)
+      for (let x = 0; x < c.width * 4; x++) if (png.data[y * c.width * 4 + x] !== r.twoData[(h - 1 - (c.y + y)) * w * 4 + c.x * 4 + x]) differ++;
+    expect(differ, `bytes of the ${['one-draw', 'tiled', 'cropped and tiled'][i]} PNG that differ from lab.reference`).toBe(0);
   }
   expect(consoleErrors).toEqual([]);
 });

@@ -116,7 +116,7 @@ export async function record(app: App, opts: RecordOptions): Promise<Blob> {
   const { width, height, fps } = o;
   const limit = drawableLimit(app.drawer.gl);
   const full = { width, height };
-  const { crop, tile } = checkWalk(full, undefined, Math.min(DEFAULT_TILE, limit), limit);
+  const { crop, tile } = checkWalk(full, undefined, Math.min(DEFAULT_TILE, limit - 2), limit);
   await app.ready;
   if (o.signal?.aborted) throw aborted();
   const sink =

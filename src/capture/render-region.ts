@@ -36,8 +36,19 @@ export class RegionRenderer {
     this.out = new RenderTarget(app.drawer.gl);
   }
 
-  /** Region `r` of the image at `full` size, rows bottom-up. Throws when nothing can be drawn. */
+  /**
+   * Region `r` of the image at `full` size, rows bottom-up. Throws when nothing can be drawn.
+   * Drawn over the region widened to even image coordinates and cut back: a GPU runs 2x2 quads from
+   * the target's corner, so only a region from an even x and y has the image's quads, for the
+   * implicit derivatives and for the reference's refinement (whole quads), whatever the tiling.
+   */
   render(full: Size, r: Region, t?: FrameTime): Uint8Array {
+    const e = evenRegion(full, r);
+    if (e.x === r.x && e.y === r.y && e.width === r.width && e.height === r.height) return this.renderExact(full, r, t);
+    return cutRegion(this.renderExact(full, e, t), e, r);
+  }
+
+  private renderExact(full: Size, r: Region, t?: FrameTime): Uint8Array {
     const app = this.app;
     const gl = app.drawer.gl;
     const ov: Record<string, unknown> = { iResolution: [full.width, full.height, 1], u_tileOffset: [r.x, r.y] };
@@ -96,7 +107,8 @@ export class RegionRenderer {
   /**
    * The reference of a region refined like lab.reference's (app/reference.ts refine): every level
    * drawn over the region at once, into the output in place (unmasked pixels are discarded).
-   * Each pixel's decision is its own, so a tiled capture refines exactly as an untiled one.
+   * Each 2x2 quad's decision is its own and the region starts on even image coordinates (render),
+   * so a tiled capture refines exactly as an untiled one.
    */
   private refined(at: (n: number, masked: boolean) => DrawCall, n: number, levels: number, data: Uint8Array, coarser: Uint8Array, r: Region): Uint8Array {
     let eligible: Uint8Array | undefined;
@@ -126,4 +138,23 @@ export class RegionRenderer {
     this.a?.dispose();
     this.b?.dispose();
   }
+}
+
+/** The region grown to even image coordinates at both ends (clamped to the image): whole 2x2 quads of the image. */
+export function evenRegion(full: Size, r: Region): Region {
+  const x = r.x & ~1;
+  const y = r.y & ~1;
+  const x1 = Math.min(full.width, (r.x + r.width + 1) & ~1);
+  const y1 = Math.min(full.height, (r.y + r.height + 1) & ~1);
+  return { x, y, width: x1 - x, height: y1 - y };
+}
+
+/** The pixels of `inner` out of RGBA8 pixels of `outer` (which holds it), rows bottom-up. */
+export function cutRegion(px: Uint8Array, outer: Region, inner: Region): Uint8Array {
+  const out = new Uint8Array(inner.width * inner.height * 4);
+  for (let y = 0; y < inner.height; y++) {
+    const from = ((inner.y - outer.y + y) * outer.width + (inner.x - outer.x)) * 4;
+    out.set(px.subarray(from, from + inner.width * 4), y * inner.width * 4);
+  }
+  return out;
 }

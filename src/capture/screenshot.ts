@@ -42,7 +42,7 @@ export const breathe = (signal?: AbortSignal): Promise<void> =>
 export async function screenshot(app: App, o: ShotOptions = {}): Promise<Blob> {
   const full = { width: Number(o.width ?? app.canvas.width), height: Number(o.height ?? app.canvas.height) };
   const limit = drawableLimit(app.drawer.gl);
-  const { crop, tile } = checkWalk(full, o.crop, o.tile ?? Math.min(DEFAULT_TILE, limit), limit);
+  const { crop, tile } = checkWalk(full, o.crop, o.tile ?? Math.min(DEFAULT_TILE, limit - 2), limit);
   await app.ready;
   const png = new PngWriter(crop.width, crop.height, viewTexts(app));
   const renderer = new RegionRenderer(app);

@@ -36,7 +36,9 @@ export function checkWalk(full: Size, crop: Crop | undefined, tile: number, limi
   };
   int(full.width, 1, MAX_SHOT, 'width');
   int(full.height, 1, MAX_SHOT, 'height');
-  const t = int(tile, 16, limit, `tile (this GPU draws at most ${limit} px)`);
+  // 2 px below the GPU's limit: a tile from an odd row or column is drawn 1 px wider on each side
+  // (RegionRenderer.render: whole 2x2 quads of the image)
+  const t = int(tile, 16, limit - 2, `tile (this GPU draws at most ${limit} px, a tile with its 2x2-quad margin ${limit - 2})`);
   const c = crop ?? { x: 0, y: 0, width: full.width, height: full.height };
   int(c.x, 0, full.width - 1, 'crop.x');
   int(c.y, 0, full.height - 1, 'crop.y');
