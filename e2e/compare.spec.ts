@@ -181,6 +181,9 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     const fine = await lab.reference({ samples: 8, refine: 0, noise: false });
     const two = await lab.reference({ refine: 2 });
     const quiet = await lab.reference({ noise: false }); // the page's default, refine 2: refined all the same
+    // a crop from odd coordinates: drawn over whole quads, so refined as the whole image is; black beside it
+    const [cx, cy, cw, ch] = [3, 5, 51, 41];
+    const cropped = await lab.reference({ crop: [cx, cy, cw, ch] });
     const half = plain.noise?.image ?? new Uint8Array(0);
     // the rule: a 2x2 quad (from even x, y) is drawn again where N/2 and N differ by
     // REFINE_THRESHOLD levels or more in a channel at one of its pixels
@@ -201,9 +204,19 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
       const [ref, coarser] = m ? [fine.data, plain.data] : [plain.data, half];
       if (diff(one.data, ref, p) !== 0 || diff(one.noise?.image ?? new Uint8Array(0), coarser, p) !== 0) wrong++;
     }
+    let cropWrong = 0;
+    let beside = 0;
+    let inCrop = 0;
+    for (let p = 0; p < px; p++) {
+      const [x, y] = [p % w, Math.floor(p / w)];
+      if (x >= cx && x < cx + cw && y >= cy && y < cy + ch) {
+        if (diff(cropped.data, two.data, p) !== 0) cropWrong++;
+        if (quadOf(p).some((q) => diff(half, plain.data, q) >= threshold)) inCrop++;
+      } else if (diff(cropped.data, new Uint8Array(4 * px), p) !== 0) beside++;
+    }
     const pair = (x: { data: Uint8Array; noise?: { image: Uint8Array } }) => [Array.from(x.noise?.image ?? []), Array.from(x.data)];
     const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === two.data[i]);
-    return { quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
+    return { cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
   }, [REFINE_THRESHOLD, w] as const);
   expect(r.masked, `${r.masked} of ${r.px} pixels`).toBeGreaterThan(0);
   // a part of the image (the horizon band and the edges: 9500 of 14400 pixels at this small size,
@@ -212,6 +225,9 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   expect(r.masked).toBeGreaterThan(r.own);
   expect(r.masked).toBeLessThanOrEqual(4 * r.own);
   expect(r.wrong, 'pixels that are not what the rule says').toBe(0);
+  expect(r.cropWrong, 'pixels of an odd crop that differ from the whole refined image').toBe(0);
+  expect(r.beside, 'pixels beside the crop that are not black').toBe(0);
+  expect(r.cropRefined?.[0], 'the first level counts the crop\'s own pixels').toEqual({ n: 8, pixels: r.inCrop });
   expect(r.quietSame, 'lab.reference({ noise: false }) is the refined image, without its estimate').toBe(true);
   expect(r.one).toEqual([{ n: 8, pixels: r.masked }]);
   expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });

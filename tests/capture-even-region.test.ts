@@ -1,15 +1,16 @@
 // A capture region is drawn over whole 2x2 quads of the image (src/capture/render-region.ts): from
 // even x and y, to even ends or the image's edge, then cut back to the region asked for.
 import { describe, expect, it } from 'vitest';
-import { cutRegion, evenRegion } from '../src/capture/render-region';
+import { evenRect } from '../src/app/quad-align';
+import { cutRegion } from '../src/capture/render-region';
 
 describe('capture regions on whole quads', () => {
   it('grows a region to even image coordinates, clamped to the image', () => {
     const full = { width: 161, height: 91 };
-    expect(evenRegion(full, { x: 0, y: 26, width: 64, height: 64 })).toEqual({ x: 0, y: 26, width: 64, height: 64 }); // already whole quads
-    expect(evenRegion(full, { x: 1, y: 27, width: 64, height: 64 })).toEqual({ x: 0, y: 26, width: 66, height: 65 }); // the top: the image's edge (91 rows)
-    expect(evenRegion(full, { x: 128, y: 0, width: 33, height: 27 })).toEqual({ x: 128, y: 0, width: 33, height: 28 }); // the odd last column stays its own quad
-    expect(evenRegion(full, { x: 160, y: 90, width: 1, height: 1 })).toEqual({ x: 160, y: 90, width: 1, height: 1 });
+    expect(evenRect(full, { x: 0, y: 26, width: 64, height: 64 })).toEqual({ x: 0, y: 26, width: 64, height: 64 }); // already whole quads
+    expect(evenRect(full, { x: 1, y: 27, width: 64, height: 64 })).toEqual({ x: 0, y: 26, width: 66, height: 65 }); // the top: the image's edge (91 rows)
+    expect(evenRect(full, { x: 128, y: 0, width: 33, height: 27 })).toEqual({ x: 128, y: 0, width: 33, height: 28 }); // the odd last column stays its own quad
+    expect(evenRect(full, { x: 160, y: 90, width: 1, height: 1 })).toEqual({ x: 160, y: 90, width: 1, height: 1 });
   });
 
   it('cuts the region back out of the grown one, rows bottom-up', () => {

@@ -42,6 +42,7 @@ import { MaskTexture } from '../gl/mask-texture';
 import { RenderTarget } from '../gl/targets';
 import { nextFrame } from '../gl/timer';
 import { psnr } from '../metrics/image-metrics';
+import { type Rect, evenRect } from './quad-align';
 import { refine as refineParam } from '../scene-params';
 import type { ParamValues } from '../params';
 import { viewNeedsInstrument } from '../shaders/prelude';
@@ -283,6 +284,23 @@ async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner
   }
 }
 
+const rectOfCrop = ([x, y, width, height]: Crop): Rect => ({ x, y, width, height });
+const cropOfRect = (r: Rect): Crop => [r.x, r.y, r.width, r.height];
+
+/** In place: the pixels of the drawn crop beside the one asked for cleared (opaque black), as outside both. */
+function keepCrop(px: Uint8Array, width: number, [x0, y0, cw, ch]: Crop, [dx, dy, dw, dh]: Crop): Uint8Array {
+  for (let y = dy; y < dy + dh; y++)
+    for (let x = dx; x < dx + dw; x++) if (x < x0 || x >= x0 + cw || y < y0 || y >= y0 + ch) px.set([0, 0, 0, 255], 4 * (y * width + x));
+  return px;
+}
+
+/** Masked pixels inside a crop. */
+function countIn(mask: PixelMask, width: number, [x0, y0, cw, ch]: Crop): number {
+  let c = 0;
+  for (let y = y0; y < y0 + ch; y++) for (let x = x0; x < x0 + cw; x++) if (mask.bytes[y * width + x] !== 0) c++;
+  return c;
+}
+
 /** Per pixel the largest channel difference of two RGBA8 images. */
 export function noiseMap(a: Uint8Array, b: Uint8Array): Uint8Array {
   const out = new Uint8Array(a.length / 4);
@@ -327,17 +345,26 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
   const h = halfN(n);
   const owner = opts.pinOwner ?? {};
   const bar = {};
-  const first = stripCount(height, n, opts.crop);
-  const strips = first + (withHalf ? stripCount(height, h, opts.crop) : 0);
+  // a crop is drawn over whole 2x2 quads of the image (quad-align.ts) and what lies beside it is
+  // cleared again at the end: its pixels are refined as in the whole image
+  const crop = opts.crop && cropOfRect(evenRect(size, rectOfCrop(opts.crop)));
+  const first = stripCount(height, n, crop);
+  const strips = first + (withHalf ? stripCount(height, h, crop) : 0);
   startProgress(`${mode} of ${run.tech.slug}, ${n}×${n} rays${withHalf ? ` + ${h}×${h} for its ${withNoise ? 'noise' : 'refinement'}` : ''}`, strips, bar);
   try {
     // with time running the page's clock moves on between strips: both passes render the instant
     // the reference started at, or N/2 against N would measure the sun's motion, not the noise
     const at = frozenAt(opts.time);
-    const data = await render(host, run, { mode, n, base: 0, crop: opts.crop, at, bar }, owner);
-    if (!withHalf) return { width, height, mode, n, data };
-    const image = await render(host, run, { mode, n: h, base: first, crop: opts.crop, at, bar }, owner);
-    const refined = await refine(host, run, { width, height }, { mode, n, crop: opts.crop, at, owner, bar, levels, base: strips }, data, image);
+    const data = await render(host, run, { mode, n, base: 0, crop, at, bar }, owner);
+    const only = (px: Uint8Array): Uint8Array => (opts.crop && crop ? keepCrop(px, width, opts.crop, crop) : px);
+    if (!withHalf) return { width, height, mode, n, data: only(data) };
+    const image = await render(host, run, { mode, n: h, base: first, crop, at, bar }, owner);
+    const masks: PixelMask[] = [];
+    const refined = await refine(host, run, { width, height }, { mode, n, crop, at, owner, bar, levels, base: strips, masks }, data, image);
+    only(data);
+    only(image);
+    // the pixels refined in the crop asked for (its grown border is cleared)
+    if (opts.crop) for (const [i, m] of masks.entries()) refined[i] = { n: refined[i]?.n ?? 0, pixels: countIn(m, width, opts.crop) };
     if (!withNoise) return { width, height, mode, n, data };
     const db = psnr(image, data);
     return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db), refined } };
@@ -393,7 +420,7 @@ async function refine(
   host: ReferenceHost,
   run: ProgramRun,
   size: { width: number; height: number },
-  o: { mode: ReferenceMode; n: number; crop?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number },
+  o: { mode: ReferenceMode; n: number; crop?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number; masks?: PixelMask[] },
   data: Uint8Array,
   coarser: Uint8Array,
 ): Promise<Refinement[]> {
@@ -410,6 +437,7 @@ async function refine(
     const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar }, o.owner);
     base += strips;
     applyRefinement(mask, data, coarser, fine);
+    o.masks?.push(mask);
     eligible = mask.bytes;
     done.push({ n, pixels: mask.count });
   }

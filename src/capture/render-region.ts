@@ -4,6 +4,7 @@
 // aspect it has in the untiled image. Time can be given per frame (offline recording).
 import type { App } from '../app/app';
 import { applyRefinement, halfN, passStrips, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
+import { evenRect } from '../app/quad-align';
 import type { Size } from '../app/url-state';
 import type { DrawCall } from '../gl/draw';
 import { DiffPass } from '../gl/diff-pass';
@@ -43,7 +44,7 @@ export class RegionRenderer {
    * implicit derivatives and for the reference's refinement (whole quads), whatever the tiling.
    */
   render(full: Size, r: Region, t?: FrameTime): Uint8Array {
-    const e = evenRegion(full, r);
+    const e = evenRect(full, r);
     if (e.x === r.x && e.y === r.y && e.width === r.width && e.height === r.height) return this.renderExact(full, r, t);
     return cutRegion(this.renderExact(full, e, t), e, r);
   }
@@ -138,15 +139,6 @@ export class RegionRenderer {
     this.a?.dispose();
     this.b?.dispose();
   }
-}
-
-/** The region grown to even image coordinates at both ends (clamped to the image): whole 2x2 quads of the image. */
-export function evenRegion(full: Size, r: Region): Region {
-  const x = r.x & ~1;
-  const y = r.y & ~1;
-  const x1 = Math.min(full.width, (r.x + r.width + 1) & ~1);
-  const y1 = Math.min(full.height, (r.y + r.height + 1) & ~1);
-  return { x, y, width: x1 - x, height: y1 - y };
 }
 
 /** The pixels of `inner` out of RGBA8 pixels of `outer` (which holds it), rows bottom-up. */
