@@ -6,7 +6,7 @@ import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { expect, openLab, test } from './fixtures';
 import { DEFAULT_BUDGET_MS } from '../src/scene-params';
-import { FIRST_FRAME_STRIP_MS } from '../src/app/frame-cost';
+import { FIRST_FRAME_STRIP_MS, IDLE_STRIP_MS } from '../src/app/frame-cost';
 
 const FILE = 'techniques/triplanar.glsl';
 /** Triplanar with the scene traced 7 times per pixel: the same image, many times the cost. */
@@ -149,7 +149,10 @@ test('a saved shader shows its first frame whole (strips of FIRST_FRAME_STRIP_MS
   const first = (await firstStrips()).find(([version]) => version > v);
   const [version, strips, laidOutFor] = first ?? [0, 0, 0];
   console.log(`heavy triplanar 480x270: ${frameMs.toFixed(0)} ms per whole frame, idle in ${idle} strips, a new version's first frame in ${strips} (laid out for ${laidOutFor.toFixed(0)} ms)`);
-  expect(strips, `the first frame of version ${version}: fewer strips than idle`).toBeLessThan(idle);
+  // fewer strips than an idle frame laid out for the same cost (the idle count above came from an
+  // estimate taken at another moment: on a loaded machine the two differ, and it once read 2 against 3)
+  const idleFor = Math.ceil(laidOutFor / Math.max(DEFAULT_BUDGET_MS, IDLE_STRIP_MS));
+  expect(strips, `the first frame of version ${version}: fewer strips than an idle frame of the same cost (${idleFor})`).toBeLessThan(idleFor);
   // the frame loop's cost estimate moves from frame to frame (it is the last strip's time per pixel:
   // SwiftShader's timer query reads 0.7-2x the frame's mean on a strip, by its rows and the machine's
   // load), so 1 strip is not assured near 300 ms: the strips follow the estimate the frame was laid

@@ -20,7 +20,7 @@ import { Clock } from './clock';
 import { Compositor, type CompositorScene } from './compositor';
 import { type DrawInputs, drawCallFor } from './draw-call';
 import { FrameBudget } from './frame-budget';
-import { FIRST_FRAME_STRIP_MS, FrameCost } from './frame-cost';
+import { FIRST_FRAME_STRIP_MS, FrameCost, IDLE_STRIP_MS } from './frame-cost';
 import { FramePacer } from './frame-pacing';
 import { Mouse, type OrbitDelta } from './mouse';
 import type { ProgramRun } from './program-run';
@@ -47,12 +47,6 @@ export type { ProgramRun } from './program-run';
 /** The longest the first frame waits for its textures before it draws without them (a stuck load). */
 const FIRST_FRAME_TEXTURE_WAIT_MS = 3000;
 
-/**
- * While nobody interacts, a frame in strips takes strips of about this many ms (or the budget, if
- * larger): no input is waiting on them, and fewer, larger strips finish a whole frame sooner (an
- * animation at full resolution). An input that comes waits for at most one.
- */
-const IDLE_STRIP_MS = 33;
 
 /** Window event for each program compiled or evicted (detail: ProgramEvent); tests listen to it. */
 export const PROGRAM_EVENT = 'lab:program';

@@ -10,6 +10,13 @@
  */
 export const FIRST_FRAME_STRIP_MS = 200;
 
+/**
+ * While nobody interacts, a frame in strips takes strips of about this many ms (or the budget, if
+ * larger): no input is waiting on them, and fewer, larger strips finish a whole frame sooner (an
+ * animation at full resolution). An input that comes waits for at most one.
+ */
+export const IDLE_STRIP_MS = 33;
+
 /** The most strips a frame is drawn in (each at least one row). */
 export const MAX_STRIPS = 256;
 
