@@ -1,8 +1,7 @@
 // A capture region is drawn over whole 2x2 quads of the image (src/capture/render-region.ts): from
 // even x and y, to even ends or the image's edge, then cut back to the region asked for.
 import { describe, expect, it } from 'vitest';
-import { evenRect } from '../src/app/quad-align';
-import { cutRegion } from '../src/capture/render-region';
+import { cutRect, evenRect } from '../src/app/quad-align';
 
 describe('capture regions on whole quads', () => {
   it('grows a region to even image coordinates, clamped to the image', () => {
@@ -16,7 +15,7 @@ describe('capture regions on whole quads', () => {
   it('cuts the region back out of the grown one, rows bottom-up', () => {
     const outer = { x: 0, y: 0, width: 4, height: 3 };
     const px = new Uint8Array(4 * 3 * 4).map((_, i) => Math.floor(i / 4)); // each pixel holds its index
-    const cut = cutRegion(px, outer, { x: 1, y: 1, width: 2, height: 2 });
+    const cut = cutRect(px, outer, { x: 1, y: 1, width: 2, height: 2 });
     expect([...cut].filter((_, i) => i % 4 === 0)).toEqual([5, 6, 9, 10]);
   });
 });

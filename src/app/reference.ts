@@ -359,12 +359,9 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
     const only = (px: Uint8Array): Uint8Array => (opts.crop && crop ? keepCrop(px, width, opts.crop, crop) : px);
     if (!withHalf) return { width, height, mode, n, data: only(data) };
     const image = await render(host, run, { mode, n: h, base: first, crop, at, bar }, owner);
-    const masks: PixelMask[] = [];
-    const refined = await refine(host, run, { width, height }, { mode, n, crop, at, owner, bar, levels, base: strips, masks }, data, image);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, base: strips }, data, image);
     only(data);
     only(image);
-    // the pixels refined in the crop asked for (its grown border is cleared)
-    if (opts.crop) for (const [i, m] of masks.entries()) refined[i] = { n: refined[i]?.n ?? 0, pixels: countIn(m, width, opts.crop) };
     if (!withNoise) return { width, height, mode, n, data };
     const db = psnr(image, data);
     return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db), refined } };
@@ -420,7 +417,8 @@ async function refine(
   host: ReferenceHost,
   run: ProgramRun,
   size: { width: number; height: number },
-  o: { mode: ReferenceMode; n: number; crop?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number; masks?: PixelMask[] },
+  // counted: where the refined pixels are counted (the crop asked for; its grown border is cleared)
+  o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number },
   data: Uint8Array,
   coarser: Uint8Array,
 ): Promise<Refinement[]> {
@@ -437,9 +435,8 @@ async function refine(
     const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar }, o.owner);
     base += strips;
     applyRefinement(mask, data, coarser, fine);
-    o.masks?.push(mask);
     eligible = mask.bytes;
-    done.push({ n, pixels: mask.count });
+    done.push({ n, pixels: o.counted ? countIn(mask, width, o.counted) : mask.count });
   }
   return done;
 }

@@ -4,7 +4,7 @@
 // aspect it has in the untiled image. Time can be given per frame (offline recording).
 import type { App } from '../app/app';
 import { applyRefinement, halfN, passStrips, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
-import { evenRect } from '../app/quad-align';
+import { type Rect, cutRect, evenRect } from '../app/quad-align';
 import type { Size } from '../app/url-state';
 import type { DrawCall } from '../gl/draw';
 import { DiffPass } from '../gl/diff-pass';
@@ -12,12 +12,7 @@ import { MaskTexture } from '../gl/mask-texture';
 import { RenderTarget } from '../gl/targets';
 
 /** Pixels of the full image, GL convention: x from the left, y from the bottom. */
-export interface Region {
-  x: number;
-  y: number;
-  width: number;
-  height: number;
-}
+export type Region = Rect;
 
 /** The Shadertoy time uniforms of one recorded frame. */
 export interface FrameTime {
@@ -46,7 +41,7 @@ export class RegionRenderer {
   render(full: Size, r: Region, t?: FrameTime): Uint8Array {
     const e = evenRect(full, r);
     if (e.x === r.x && e.y === r.y && e.width === r.width && e.height === r.height) return this.renderExact(full, r, t);
-    return cutRegion(this.renderExact(full, e, t), e, r);
+    return cutRect(this.renderExact(full, e, t), e, r);
   }
 
   private renderExact(full: Size, r: Region, t?: FrameTime): Uint8Array {
@@ -139,14 +134,4 @@ export class RegionRenderer {
     this.a?.dispose();
     this.b?.dispose();
   }
-}
-
-/** The pixels of `inner` out of RGBA8 pixels of `outer` (which holds it), rows bottom-up. */
-export function cutRegion(px: Uint8Array, outer: Region, inner: Region): Uint8Array {
-  const out = new Uint8Array(inner.width * inner.height * 4);
-  for (let y = 0; y < inner.height; y++) {
-    const from = ((inner.y - outer.y + y) * outer.width + (inner.x - outer.x)) * 4;
-    out.set(px.subarray(from, from + inner.width * 4), y * inner.width * 4);
-  }
-  return out;
 }

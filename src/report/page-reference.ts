@@ -4,6 +4,7 @@
 // at a high ray count on small crops.
 import type { Lab } from '../app/lab-api';
 import type { Crop } from '../app/reference';
+import { cutRect } from '../app/quad-align';
 import { psnr } from '../metrics/image-metrics';
 import { interiorMask, show } from './page-common';
 import { regionMetrics } from './regions';
@@ -37,11 +38,8 @@ export async function selfAgreement(lab: Lab, slugs: string[], n: number, params
 }
 
 /** Pixels of a crop out of a full RGBA8 image (bottom-up rows). */
-function cropOf(px: Uint8Array, width: number, [x0, y0, cw, ch]: Crop): Uint8Array {
-  const out = new Uint8Array(cw * ch * 4);
-  for (let y = 0; y < ch; y++) out.set(px.subarray(((y0 + y) * width + x0) * 4, ((y0 + y) * width + x0 + cw) * 4), y * cw * 4);
-  return out;
-}
+const cropOf = (px: Uint8Array, width: number, [x, y, cw, ch]: Crop): Uint8Array =>
+  cutRect(px, { x: 0, y: 0, width, height: px.length / (4 * width) }, { x, y, width: cw, height: ch });
 
 export interface Bias {
   technique: string;
