@@ -184,10 +184,11 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     // a crop from odd coordinates: drawn over whole quads, so refined as the whole image is; black beside it
     const [cx, cy, cw, ch] = [3, 5, 51, 41];
     const cropped = await lab.reference({ crop: [cx, cy, cw, ch] });
-    const half = plain.noise?.image ?? new Uint8Array(0);
+    const none = new Float32Array(0);
+    const half = plain.noise?.levels ?? none;
     // the rule: a 2x2 quad (from even x, y) is drawn again where N/2 and N differ by
-    // REFINE_THRESHOLD levels or more in a channel at one of its pixels
-    const diff = (a: Uint8Array, b: Uint8Array, p: number) => Math.max(...[0, 1, 2].map((c) => Math.abs((a[4 * p + c] ?? 0) - (b[4 * p + c] ?? 0))));
+    // REFINE_THRESHOLD levels or more in a channel at one of its pixels, in unrounded levels
+    const diff = (a: ArrayLike<number>, b: ArrayLike<number>, p: number) => Math.max(...[0, 1, 2].map((c) => Math.abs((a[4 * p + c] ?? 0) - (b[4 * p + c] ?? 0))));
     const quadOf = (p: number) => {
       const [x, y] = [(p % w) & ~1, Math.floor(p / w) & ~1];
       return [0, 1, w, w + 1].map((d) => y * w + x + d);
@@ -196,13 +197,24 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     let own = 0; // pixels over the threshold themselves
     let wrong = 0;
     const px = plain.data.length / 4;
+    // the levels keep fractions of a level, and the bytes are their rounding (the GPU's)
+    let fractional = 0;
+    let offByMore = 0;
+    for (let i = 0; i < plain.levels.length; i++) {
+      const v = plain.levels[i] ?? 0;
+      if (Math.abs(v - Math.round(v)) > 0.01) fractional++;
+      if (Math.abs(v - (plain.data[i] ?? 0)) > 0.5 + 1e-4) offByMore++;
+    }
     for (let p = 0; p < px; p++) {
-      const m = quadOf(p).some((q) => diff(half, plain.data, q) >= threshold);
+      const m = quadOf(p).some((q) => diff(half, plain.levels, q) >= threshold);
       if (m) masked++;
-      if (diff(half, plain.data, p) >= threshold) own++;
-      // drawn again: the 2N image, and N becomes the estimate's coarser one; elsewhere both as they were
-      const [ref, coarser] = m ? [fine.data, plain.data] : [plain.data, half];
-      if (diff(one.data, ref, p) !== 0 || diff(one.noise?.image ?? new Uint8Array(0), coarser, p) !== 0) wrong++;
+      if (diff(half, plain.levels, p) >= threshold) own++;
+      // drawn again: the 2N image, and N becomes the estimate's coarser one; elsewhere both as they
+      // were: in levels and in bytes
+      const [ref, coarser] = m ? [fine.levels, plain.levels] : [plain.levels, half];
+      const [refBytes, coarserBytes] = m ? [fine.data, plain.data] : [plain.data, plain.noise?.image ?? none];
+      if (diff(one.levels, ref, p) !== 0 || diff(one.noise?.levels ?? none, coarser, p) !== 0) wrong++;
+      if (diff(one.data, refBytes, p) !== 0 || diff(one.noise?.image ?? none, coarserBytes, p) !== 0) wrong++;
     }
     let cropWrong = 0;
     let beside = 0;
@@ -210,14 +222,16 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     for (let p = 0; p < px; p++) {
       const [x, y] = [p % w, Math.floor(p / w)];
       if (x >= cx && x < cx + cw && y >= cy && y < cy + ch) {
-        if (diff(cropped.data, two.data, p) !== 0) cropWrong++;
-        if (quadOf(p).some((q) => diff(half, plain.data, q) >= threshold)) inCrop++;
+        if (diff(cropped.data, two.data, p) !== 0 || diff(cropped.levels, two.levels, p) !== 0) cropWrong++;
+        if (quadOf(p).some((q) => diff(half, plain.levels, q) >= threshold)) inCrop++;
       } else if (diff(cropped.data, new Uint8Array(4 * px), p) !== 0) beside++;
     }
-    const pair = (x: { data: Uint8Array; noise?: { image: Uint8Array } }) => [Array.from(x.noise?.image ?? []), Array.from(x.data)];
+    const pair = (x: { levels: Float32Array; noise?: { levels: Float32Array } }) => [Array.from(x.noise?.levels ?? []), Array.from(x.levels)];
     const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === two.data[i]);
-    return { cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
+    return { fractional, offByMore, values: plain.levels.length, cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
   }, [REFINE_THRESHOLD, w] as const);
+  expect(r.fractional, `values of ${r.values} off a whole level by more than 0.01`).toBeGreaterThan(r.values / 10);
+  expect(r.offByMore, 'bytes more than half a level from their levels').toBe(0);
   expect(r.masked, `${r.masked} of ${r.px} pixels`).toBeGreaterThan(0);
   // a part of the image (the horizon band and the edges: 9500 of 14400 pixels at this small size,
   // from 5856 over the threshold), their quads: up to 4 pixels for one
@@ -233,8 +247,8 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });
   expect(r.two?.[1]?.n).toBe(16);
   expect(r.two?.[1]?.pixels ?? Infinity).toBeLessThan(r.masked); // only where N and 2N still disagree
-  // each level lowers the estimate: measured here 35.3, 42.1, 46.6 dB (160x90, N = 4; 9500 then 4672 pixels of 14400 refined)
-  const floors = r.pairs.map(([a = [], b = []]) => psnrOf(new Uint8Array(a), new Uint8Array(b)));
+  // each level lowers the estimate: measured here 35.3, 42.3, 47.3 dB (160x90, N = 4; 9872 then 5672 pixels of 14400 refined, on unrounded levels)
+  const floors = r.pairs.map(([a = [], b = []]) => psnrOf(Float32Array.from(a), Float32Array.from(b)));
   const [f0 = 0, f1 = 0, f2 = 0] = floors;
   console.log(`refinement, tiling-hex 160x90, N = 4: floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB at 0, 1, 2 levels; ${JSON.stringify(r.two)} refined of ${r.px} (${r.own} over the threshold)`);
   expect(f1, `floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB`).toBeGreaterThan(f0 + 2);

@@ -37,7 +37,7 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
   const diffs: unknown[][] = [];
   let targets = 0;
   /** Each offscreen target's pixels (RGBA8): what the refinement reads back and writes. */
-  const images = new Map<string, Uint8Array>();
+  const images = new Map<string, Float32Array>();
   const masks: { texture: WebGLTexture; disposed: boolean }[] = [];
   const scene: CompositorScene = {
     tech: A,
@@ -74,16 +74,17 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
     createTarget: (): Target => {
       const id = `target${targets++}`;
       let size = '';
-      images.set(id, new Uint8Array(0));
+      images.set(id, new Float32Array(0));
       return {
-        read: () => (images.get(id) ?? new Uint8Array(0)).slice(),
-        write: (data) => void images.set(id, data.slice()),
+        read: () => Uint8Array.from(images.get(id) ?? [], (v) => Math.round(v)),
+        readLevels: () => (images.get(id) ?? new Float32Array(0)).slice(),
+        writeLevels: (levels) => void images.set(id, levels.slice()),
         framebuffer: { name: id } as unknown as WebGLFramebuffer,
         texture: { name: `${id}.texture` } as unknown as WebGLTexture,
         ensure: (w, h) => {
           const fresh = size !== `${w}x${h}`;
           size = `${w}x${h}`;
-          if (fresh) images.set(id, new Uint8Array(w * h * 4));
+          if (fresh) images.set(id, new Float32Array(w * h * 4));
           return fresh;
         },
         blitTo: (to) => void drawn.push({ program: 'blit', view: undefined, target: `${id}->${name(to)}`, uniforms: {} }),
@@ -328,15 +329,16 @@ describe('Compositor', () => {
     for (let i = 0; i < frames; i++) expect(compositor.draw()).toBe(false); // N and N/2 drawn, refinement to come
     expect(referenceProgress.label).toContain('2×2 for where to refine');
     expect(referenceProgress.active).toBe(true); // every strip of N and N/2 drawn, and the bar stays: levels may follow
-    // what the GPU drew: N/2 and N agree except at two pixels (row 3, x 5: 3 levels, the threshold;
-    // row 15, x 30: 4 levels) and differ by 2 levels, below it, at a third
-    expect(REFINE_THRESHOLD).toBe(3);
+    // what the GPU drew (unrounded levels): N/2 and N agree except at two pixels (row 3, x 5: 2 levels,
+    // the threshold; row 15, x 30: 4 levels) and differ by 1.9 levels, below it, at a third (which
+    // rounded to bytes would read 2)
+    expect(REFINE_THRESHOLD).toBe(2);
     const px = (x: number, y: number) => 4 * (y * w + x);
-    const full = new Uint8Array(w * h * 4).fill(100);
+    const full = new Float32Array(w * h * 4).fill(100);
     const half = full.slice();
-    half[px(5, 3)] = 103;
+    half[px(5, 3)] = 102;
     half[px(30, 15) + 2] = 96;
-    half[px(10, 10) + 1] = 102;
+    half[px(10, 10) + 1] = 101.9;
     images.set('target0', full);
     images.set('target1', half);
     drawn.length = 0;
@@ -352,7 +354,7 @@ describe('Compositor', () => {
     expect(level1[0]?.mask).toBe(masks[0]?.texture);
     // the N/2 image now holds N's pixels where they are drawn again: the estimate becomes |R(N) - R(2N)|
     expect(images.get('target1')?.[px(5, 3)]).toBe(100);
-    expect(images.get('target1')?.[px(10, 10) + 1]).toBe(102); // not refined: still N/2
+    expect(images.get('target1')?.[px(10, 10) + 1]).toBeCloseTo(101.9, 4); // not refined: still N/2
     expect(referenceProgress.label).toBe('refining 8 pixels at 8×8 rays');
     // the 2N draw changed one of them by 4 levels (still disagreeing), the other by 1 (settled)
     images.get('target0')?.set([104], px(5, 3));

@@ -49,6 +49,16 @@ describe('reference refinement', () => {
     expect(masked(refinementMask(ow, oh, od, oc))).toEqual([0, 1, 3, 4, 8]);
   });
 
+  it('decides on unrounded levels: just below the threshold stays out, though its bytes would round up to it', () => {
+    const [w, h] = [4, 2];
+    const data = new Float32Array(w * h * 4).fill(120.2);
+    const coarser = data.slice();
+    coarser[0] = 120.2 + REFINE_THRESHOLD - 0.05; // rounds to 122 against 120: 2 levels in bytes, out in levels
+    coarser[4 * 2 + 1] = 120.2 - REFINE_THRESHOLD; // at it: in
+    expect(Math.round(coarser[0] ?? 0) - Math.round(data[0] ?? 0)).toBe(REFINE_THRESHOLD);
+    expect(masked(refinementMask(w, h, data, coarser))).toEqual([2, 3, w + 2, w + 3]);
+  });
+
   it('applies a level: where drawn again, the reference so far becomes the coarser image and the finer one the reference', () => {
     const [w, h] = [3, 1];
     const data = new Uint8Array([10, 10, 10, 255, 20, 20, 20, 255, 30, 30, 30, 255]);

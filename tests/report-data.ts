@@ -48,7 +48,7 @@ export function sampleData(): ReportData {
     registry: tableRows.map((r) => ({ slug: r.technique, title: r.title, fetches: r.fetches.max })),
     table: measurement(tableRows),
     tableInterior: Object.fromEntries(tableRows.map((r) => [r.technique, vsRef(30.5, 0.9412, 50_000, 51.2)])),
-    referenceConvergence: { n: 8, half: 4, psnr: 49.83, ssim: 0.9987, interiorPsnr: 51.17, seconds: 19.6, refined: [{ n: 16, pixels: 1705 }, { n: 32, pixels: 182 }], brute: { psnr: 31.77, ssim: 0.9436, interiorPsnr: 31.9, seconds: 15.2 } },
+    referenceConvergence: { n: 8, half: 4, psnr: 49.83, ssim: 0.9987, interiorPsnr: 51.17, seconds: 19.6, refined: [{ n: 16, pixels: 1705 }, { n: 32, pixels: 182 }], float: true, brute: { psnr: 31.77, ssim: 0.9436, interiorPsnr: 31.9, seconds: 15.2 } },
     blend: [2, 4, 8, 16, 32].flatMap((k) =>
       (['orbit', 'seam'] as const).map((view) => ({ k, view, whole: region(30 + k, 0.99), blend: region(k >= 8 ? 36 + k / 4 : 25, k >= 8 ? 0.99 : 0.95, 8225) })),
     ),

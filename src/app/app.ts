@@ -268,7 +268,7 @@ export class App {
       sources: () => this.workspace.sources(),
       scene: () => this.scene(),
       drawCall: (o, r) => this.drawCall(o, r),
-      createTarget: () => new RenderTarget(gl),
+      createTarget: (o) => new RenderTarget(gl, o),
       createDiff: () => new DiffPass(gl),
       createMask: (w, h, bytes) => new MaskTexture(gl, w, h, bytes),
     });

@@ -26,7 +26,7 @@ export interface CompositorDeps {
   scene(): CompositorScene;
   drawCall: DrawCallFor<DrawCall>;
   drawer: { draw(call: DrawCall, target?: Framebuffer, scissor?: Scissor): void };
-  createTarget(): Target;
+  createTarget(opts?: { float?: boolean }): Target;
   /** The |A - B| heatmap pass onto the canvas (gl/diff-pass.ts), made on first use. */
   createDiff(): { draw(a: WebGLTexture, b: WebGLTexture, gain: number, width: number, height: number): void };
   /** A refinement mask texture for the reference view (gl/mask-texture.ts). */
@@ -200,7 +200,7 @@ export class Compositor {
     this.reference ??= new ReferenceView({
       drawCall: d.drawCall,
       drawer: d.drawer,
-      createTarget: () => d.createTarget(),
+      createTarget: (o) => d.createTarget(o),
       createDiff: () => d.createDiff(),
       createMask: (w, h, bytes) => d.createMask(w, h, bytes),
       runReference: (t, p) => this.runReference(t, p),

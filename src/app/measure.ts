@@ -205,11 +205,12 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
       if (opts.reference !== false) {
         const ref = await referenceImage(host, r, { width, height }, { n, pinOwner: owner, time: scene.time, refine: refineLevels(scene.params) });
         const img = images[i] ?? new Uint8Array(0);
-        const half = ref.noise?.image;
+        // against the unrounded levels: the reference's own, not its 8-bit copy's rounding
+        const [exact, half] = [ref.levels, ref.noise?.levels];
         row.reference = {
-          psnr: psnr(img, ref.data),
-          ssim: ssim(img, ref.data, width, height),
-          ...(half ? { floor: { psnr: psnr(half, ref.data), ssim: ssim(half, ref.data, width, height) } } : {}),
+          psnr: psnr(img, exact),
+          ssim: ssim(img, exact, width, height),
+          ...(half ? { floor: { psnr: psnr(half, exact), ssim: ssim(half, exact, width, height) } } : {}),
         };
         opts.onReference?.(r.tech.slug, r.params, img, ref);
       }

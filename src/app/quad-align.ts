@@ -19,9 +19,9 @@ export function evenRect(full: { width: number; height: number }, r: Rect): Rect
   return { x, y, width: x1 - x, height: y1 - y };
 }
 
-/** The pixels of `inner` out of RGBA8 pixels of `outer` (which holds it), rows in the same order. */
-export function cutRect(px: Uint8Array, outer: Rect, inner: Rect): Uint8Array {
-  const out = new Uint8Array(inner.width * inner.height * 4);
+/** The pixels of `inner` out of RGBA pixels of `outer` (which holds it; bytes or levels), rows in the same order. */
+export function cutRect<T extends Uint8Array | Float32Array>(px: T, outer: Rect, inner: Rect): T {
+  const out = new (px.constructor as new (n: number) => T)(inner.width * inner.height * 4);
   for (let y = 0; y < inner.height; y++) {
     const from = ((inner.y - outer.y + y) * outer.width + (inner.x - outer.x)) * 4;
     out.set(px.subarray(from, from + inner.width * 4), y * inner.width * 4);

@@ -35,7 +35,8 @@ type Scissor = readonly [number, number, number, number];
 export interface ReferenceViewDeps {
   drawCall: DrawCallFor<DrawCall>;
   drawer: { draw(call: DrawCall, target?: WebGLFramebuffer | null, scissor?: Scissor): void };
-  createTarget(): Target;
+  /** `float`: RGBA32F where the GPU renders to it (gl/targets.ts): the reference's images. */
+  createTarget(opts?: { float?: boolean }): Target;
   createDiff(): { draw(a: WebGLTexture, b: WebGLTexture, gain: number, width: number, height: number): void };
   /** A refinement level's mask as a texture (gl/mask-texture.ts). */
   createMask(width: number, height: number, bytes: Uint8Array): { texture: WebGLTexture; dispose(): void };
@@ -116,9 +117,9 @@ export class ReferenceView {
       return true;
     }
     this.deps.pin(call.info);
-    this.full.target ??= this.deps.createTarget();
+    this.full.target ??= this.deps.createTarget({ float: true });
     const resized = this.full.target.ensure(w, h);
-    if (withHalf) (this.half.target ??= this.deps.createTarget()).ensure(w, h);
+    if (withHalf) (this.half.target ??= this.deps.createTarget({ float: true })).ensure(w, h);
     if (resized || restart) {
       // u_refMasked: a program keeps its uniforms, and this may be the reference program itself
       const plain = drawCall({ ...at, u_refMasked: false }, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
@@ -172,12 +173,12 @@ export class ReferenceView {
     const half = this.half.target;
     if (!run || !full || !half) return void (r.settled = true);
     if (!r.level) {
-      const data = full.read();
-      const coarser = half.read();
+      const data = full.readLevels();
+      const coarser = half.readLevels();
       const mask = r.done < levels ? refinementMask(scene.width, scene.height, data, coarser, r.eligible) : undefined;
       if (!mask || mask.count === 0) return void (r.settled = true);
       applyRefinement(mask, data, coarser, data); // where masked the N/2 image takes N's pixels (N's are drawn again)
-      half.write(coarser);
+      half.writeLevels(coarser);
       const fine = n * 2 ** (r.done + 1);
       const strips = passStrips(scene.width, scene.height, fine, 0, scene.height, mask);
       r.level = { n: fine, mask, texture: this.deps.createMask(scene.width, scene.height, mask.bytes), strips, next: 0 };

@@ -12,6 +12,11 @@
 // Why N/2 against N as the noise of the N image: with an error that shrinks at least like 1/N
 // (stratified sampling of edges and of the filter's shape), |R(N/2) - R(N)| >= |R(N) - truth|
 // wherever the convergence is monotone, so it is a conservative floor, at 1/4 of the cost.
+// Every pass draws to an RGBA32F target where the GPU renders to float (gl/targets.ts): the mean of
+// N x N rays keeps its fraction of a level (`levels`), so the estimate, the refinement rule and every
+// metric against the reference read the reference, not 8-bit rounding (two rounded images differ by
+// up to a level where they agree to 0.5; that alone bounded a floor near 56 dB); the bytes (`data`,
+// the page, a PNG) are the GPU's rounding of the same levels.
 // Refinement (`refine` levels, reference mode only; see refine() below): where that estimate is
 // REFINE_THRESHOLD levels or more the pixel's 2x2 quad is drawn again at 2N, then at 4N where N and
 // 2N still disagree; the estimate there is the last two levels'. Whole quads: the GPU runs them
@@ -149,11 +154,13 @@ export function endProgress(owner: object): void {
 export interface ReferenceNoise {
   /** N of the coarser reference. */
   n: number;
-  /** That reference's pixels (RGBA8, bottom-up): the floor of any region is a metric against it over the region. */
+  /** That reference's pixels (RGBA8, bottom-up). */
   image: Uint8Array;
-  /** Per pixel: the largest channel difference |R(N/2) - R(N)| (0..255). */
+  /** The same unrounded (ReferenceImage.levels): the floor of any region is a metric against it over the region. */
+  levels: Float32Array;
+  /** Per pixel: the largest channel difference |R(N/2) - R(N)| of the levels, rounded (0..255). */
   perPixel: Uint8Array;
-  /** The same over the whole image as PSNR (dB) and RMSE (8-bit levels). */
+  /** The same over the whole image as PSNR (dB) and RMSE (8-bit levels), of the levels. */
   psnr: number;
   rmse: number;
   /** The refinement levels drawn: at each, the pixels drawn again and at what N (there, `image` is the previous level's). */
@@ -165,8 +172,24 @@ export interface ReferenceImage {
   height: number;
   mode: ReferenceMode;
   n: number;
+  /** RGBA8, bottom-up, as the page and a PNG show it (the GPU's rounding of `levels`). */
   data: Uint8Array;
+  /**
+   * The same in 8-bit levels before rounding (0..255; drawn to RGBA32F where the GPU renders float,
+   * else the bytes): the N x N rays' mean keeps its fraction of a level, so metrics against the
+   * reference, its noise estimate and its refinement rule see the reference and not 8-bit rounding.
+   */
+  levels: Float32Array;
+  /** Whether `levels` are unrounded (the GPU renders to RGBA32F); false: they are the bytes. */
+  float: boolean;
   noise?: ReferenceNoise;
+}
+
+/** An image of a pass: its bytes and its levels (ReferenceImage.data, .levels). */
+interface Drawn {
+  data: Uint8Array;
+  levels: Float32Array;
+  float: boolean;
 }
 
 /** [x, y, width, height] in pixels, y from the bottom (GL): a region rendered alone. */
@@ -253,12 +276,12 @@ export function passStrips(width: number, height: number, n: number, y0: number,
  * region is drawn (the rest of the image is left black). `pinOwner` keeps the reference program
  * from eviction while it draws, beside that owner's own pins.
  */
-async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner: object): Promise<Uint8Array> {
+async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner: object): Promise<Drawn> {
   const built = compileReference(host, run.tech, run.params.view);
   if (!built.info) throw new Error(`the reference of ${run.tech.slug} does not compile`);
   const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n, pass.mask !== undefined) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
   if (!call) throw new Error('nothing to draw');
-  const target = new RenderTarget(host.gl);
+  const target = new RenderTarget(host.gl, { float: true });
   let mask: MaskTexture | undefined;
   const before = host.programs.pinnedBy(pinOwner);
   host.programs.pin(pinOwner, [...before, built.info]);
@@ -276,7 +299,7 @@ async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner
       stepProgress(++s, pass.bar);
       await nextFrame();
     }
-    return target.read();
+    return { data: target.read(), levels: target.readLevels(), float: target.float };
   } finally {
     host.programs.pin(pinOwner, before);
     target.dispose();
@@ -288,10 +311,9 @@ const rectOfCrop = ([x, y, width, height]: Crop): Rect => ({ x, y, width, height
 const cropOfRect = (r: Rect): Crop => [r.x, r.y, r.width, r.height];
 
 /** In place: the pixels of the drawn crop beside the one asked for cleared (opaque black), as outside both. */
-function keepCrop(px: Uint8Array, width: number, [x0, y0, cw, ch]: Crop, [dx, dy, dw, dh]: Crop): Uint8Array {
+function keepCrop(px: Uint8Array | Float32Array, width: number, [x0, y0, cw, ch]: Crop, [dx, dy, dw, dh]: Crop): void {
   for (let y = dy; y < dy + dh; y++)
     for (let x = dx; x < dx + dw; x++) if (x < x0 || x >= x0 + cw || y < y0 || y >= y0 + ch) px.set([0, 0, 0, 255], 4 * (y * width + x));
-  return px;
 }
 
 /** Masked pixels inside a crop. */
@@ -301,13 +323,10 @@ function countIn(mask: PixelMask, width: number, [x0, y0, cw, ch]: Crop): number
   return c;
 }
 
-/** Per pixel the largest channel difference of two RGBA8 images. */
-export function noiseMap(a: Uint8Array, b: Uint8Array): Uint8Array {
+/** Per pixel the largest channel difference of two RGBA images (8-bit levels), rounded. */
+export function noiseMap(a: ArrayLike<number>, b: ArrayLike<number>): Uint8Array {
   const out = new Uint8Array(a.length / 4);
-  for (let p = 0; p < out.length; p++) {
-    const i = 4 * p;
-    out[p] = Math.max(Math.abs((a[i] ?? 0) - (b[i] ?? 0)), Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)), Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)));
-  }
+  for (let p = 0; p < out.length; p++) out[p] = Math.min(255, Math.round(maxDiff(a, b, p)));
   return out;
 }
 
@@ -355,23 +374,34 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
     // with time running the page's clock moves on between strips: both passes render the instant
     // the reference started at, or N/2 against N would measure the sun's motion, not the noise
     const at = frozenAt(opts.time);
-    const data = await render(host, run, { mode, n, base: 0, crop, at, bar }, owner);
-    const only = (px: Uint8Array): Uint8Array => (opts.crop && crop ? keepCrop(px, width, opts.crop, crop) : px);
-    if (!withHalf) return { width, height, mode, n, data: only(data) };
-    const image = await render(host, run, { mode, n: h, base: first, crop, at, bar }, owner);
-    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, base: strips }, data, image);
-    only(data);
-    only(image);
-    if (!withNoise) return { width, height, mode, n, data };
-    const db = psnr(image, data);
-    return { width, height, mode, n, data, noise: { n: h, image, perPixel: noiseMap(image, data), psnr: db, rmse: rmseOf(db), refined } };
+    const full = await render(host, run, { mode, n, base: 0, crop, at, bar }, owner);
+    const only = (d: Drawn): Drawn => {
+      if (opts.crop && crop) for (const px of [d.data, d.levels]) keepCrop(px, width, opts.crop, crop);
+      return d;
+    };
+    if (!withHalf) return { width, height, mode, n, ...only(full) };
+    const half = await render(host, run, { mode, n: h, base: first, crop, at, bar }, owner);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, base: strips }, full, half);
+    const { data, levels: exact, float } = only(full);
+    if (!withNoise) return { width, height, mode, n, data, levels: exact, float };
+    const coarser = only(half);
+    const db = psnr(coarser.levels, exact);
+    const noise = { n: h, image: coarser.data, levels: coarser.levels, perPixel: noiseMap(coarser.levels, exact), psnr: db, rmse: rmseOf(db), refined };
+    return { width, height, mode, n, data, levels: exact, float, noise };
   } finally {
     endProgress(bar); // also when a draw failed: the bar must not stay up
   }
 }
 
-/** Refinement: pixels whose noise estimate is at least this many levels (0..255, any channel) are drawn again at 2N. */
-export const REFINE_THRESHOLD = 3;
+/**
+ * Refinement: pixels whose noise estimate is at least this many levels (0..255, any channel, of the
+ * unrounded levels) are drawn again at 2N. Session 19, orbit view 480x270, N = 4 against 8 away from
+ * silhouettes: 8-bit images and 3 levels gave tiling-hex 49.97, tiling-histogram 49.05 and
+ * tiling-virtual 47.93 dB; float images and 2 levels 51.1, 50.5 and 48.6 at 1.16x, 1.14x and 1.08x
+ * the time (triplanar 53.6 dB from 51.8 at 1.3x). On 8-bit images 2 levels cost triplanar 2.25x for
+ * +0.6 dB: rounding alone makes a difference of 0.4 levels read 1 or 0, and one of 1.6 read 2.
+ */
+export const REFINE_THRESHOLD = 2;
 
 /** One refinement level: the N its pixels were drawn again at, and how many. */
 export interface Refinement {
@@ -386,7 +416,7 @@ export interface Refinement {
  * quad's four pixels together (MAIN_REFERENCE runs the rays in all four for their derivatives): its
  * other three pixels come at no cost, and drawn again at 2N their estimate is that of N against 2N.
  */
-export function refinementMask(width: number, height: number, data: Uint8Array, coarser: Uint8Array, eligible?: Uint8Array): PixelMask {
+export function refinementMask(width: number, height: number, data: ArrayLike<number>, coarser: ArrayLike<number>, eligible?: Uint8Array): PixelMask {
   const may = (p: number): boolean => eligible === undefined || eligible[p] !== 0;
   const qw = Math.ceil(width / 2);
   const quad = (p: number): number => (Math.floor(p / width) >> 1) * qw + ((p % width) >> 1);
@@ -395,8 +425,8 @@ export function refinementMask(width: number, height: number, data: Uint8Array, 
   return pixelMask(width, height, (p) => hit[quad(p)] === 1 && may(p));
 }
 
-/** A level drawn: at its pixels the reference so far becomes the coarser image, and `fine` the reference. */
-export function applyRefinement(mask: PixelMask, data: Uint8Array, coarser: Uint8Array, fine: Uint8Array): void {
+/** A level drawn: at its pixels the reference so far becomes the coarser image, and `fine` the reference (bytes or levels alike). */
+export function applyRefinement<T extends Uint8Array | Float32Array>(mask: PixelMask, data: T, coarser: T, fine: T): void {
   for (let p = 0; p < mask.bytes.length; p++) {
     if (mask.bytes[p] === 0) continue;
     coarser.set(data.subarray(4 * p, 4 * p + 4), 4 * p);
@@ -419,22 +449,23 @@ async function refine(
   size: { width: number; height: number },
   // counted: where the refined pixels are counted (the crop asked for; its grown border is cleared)
   o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number },
-  data: Uint8Array,
-  coarser: Uint8Array,
+  data: Drawn,
+  coarser: Drawn,
 ): Promise<Refinement[]> {
   const { width, height } = size;
   const done: Refinement[] = [];
   let eligible: Uint8Array | undefined;
   let base = o.base;
   for (let level = 1; level <= o.levels; level++) {
-    const mask = refinementMask(width, height, data, coarser, eligible);
+    const mask = refinementMask(width, height, data.levels, coarser.levels, eligible);
     if (mask.count === 0) break;
     const n = o.n * 2 ** level;
     const strips = passStrips(width, height, n, 0, height, mask).length;
     extendProgress(strips, refiningLabel(mask.count, n), o.bar);
     const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar }, o.owner);
     base += strips;
-    applyRefinement(mask, data, coarser, fine);
+    applyRefinement(mask, data.data, coarser.data, fine.data);
+    applyRefinement(mask, data.levels, coarser.levels, fine.levels);
     eligible = mask.bytes;
     done.push({ n, pixels: o.counted ? countIn(mask, width, o.counted) : mask.count });
   }
@@ -444,8 +475,8 @@ async function refine(
 /** The progress bar's label while a refinement level draws. */
 export const refiningLabel = (pixels: number, n: number): string => `refining ${pixels} pixels at ${n}×${n} rays`;
 
-/** The largest channel difference of two RGBA8 images at pixel p. */
-const maxDiff = (a: Uint8Array, b: Uint8Array, p: number): number =>
+/** The largest channel difference of two RGBA images at pixel p. */
+const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>, p: number): number =>
   Math.max(Math.abs((a[4 * p] ?? 0) - (b[4 * p] ?? 0)), Math.abs((a[4 * p + 1] ?? 0) - (b[4 * p + 1] ?? 0)), Math.abs((a[4 * p + 2] ?? 0) - (b[4 * p + 2] ?? 0)));
 
 /** What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise estimate, a crop, refinement levels (default `refine`). */

@@ -26,6 +26,9 @@ export class RegionRenderer {
   private readonly out: RenderTarget;
   private a: RenderTarget | undefined;
   private b: RenderTarget | undefined;
+  /** The reference at N and N/2: float where the GPU renders to it, as on the page (gl/targets.ts). */
+  private refFull: RenderTarget | undefined;
+  private refHalf: RenderTarget | undefined;
   private diff: DiffPass | undefined;
 
   constructor(private readonly app: App) {
@@ -64,13 +67,16 @@ export class RegionRenderer {
       const n = Math.max(1, Math.round(Number(app.params.samples ?? 8)));
       const at = (k: number, masked = false): DrawCall =>
         sized(run ? app.drawCall({ ...ov, ...referenceUniforms(mode, k, masked) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov));
-      app.drawer.draw(at(n), fb);
+      const full = (this.refFull ??= new RenderTarget(gl, { float: true }));
+      full.ensure(r.width, r.height);
+      app.drawer.draw(at(n), full.framebuffer);
       const levels = refineLevels(app.params);
-      if (!run || levels === 0) return this.out.read();
-      this.b ??= new RenderTarget(gl);
-      this.b.ensure(r.width, r.height);
-      app.drawer.draw(at(halfN(n)), this.b.framebuffer);
-      return this.refined(at, n, levels, this.out.read(), this.b.read(), r);
+      if (!run || levels === 0) return full.read();
+      const half = (this.refHalf ??= new RenderTarget(gl, { float: true }));
+      half.ensure(r.width, r.height);
+      app.drawer.draw(at(halfN(n)), half.framebuffer);
+      this.refined(at, n, levels, full, half.readLevels(), r);
+      return full.read(); // its bytes as the GPU rounds them, as the page's and lab.reference's
     }
     const info = app.programs.current?.info;
     if (!info) throw new Error('no program to draw (see the error list)');
@@ -101,12 +107,13 @@ export class RegionRenderer {
   }
 
   /**
-   * The reference of a region refined like lab.reference's (app/reference.ts refine): every level
-   * drawn over the region at once, into the output in place (unmasked pixels are discarded).
-   * Each 2x2 quad's decision is its own and the region starts on even image coordinates (render),
-   * so a tiled capture refines exactly as an untiled one.
+   * The reference of a region refined like lab.reference's (app/reference.ts refine), on its
+   * unrounded levels: every level drawn over the region at once, into `full` in place (unmasked
+   * pixels are discarded). Each 2x2 quad's decision is its own and the region starts on even image
+   * coordinates (render), so a tiled capture refines exactly as an untiled one.
    */
-  private refined(at: (n: number, masked: boolean) => DrawCall, n: number, levels: number, data: Uint8Array, coarser: Uint8Array, r: Region): Uint8Array {
+  private refined(at: (n: number, masked: boolean) => DrawCall, n: number, levels: number, full: RenderTarget, coarser: Float32Array, r: Region): void {
+    const data = full.readLevels();
     let eligible: Uint8Array | undefined;
     for (let level = 1; level <= levels; level++) {
       const mask = refinementMask(r.width, r.height, data, coarser, eligible);
@@ -117,21 +124,22 @@ export class RegionRenderer {
       try {
         // in strips of a plain strip's rays, each submitted alone: no one draw runs for long
         for (const [y, rows] of passStrips(r.width, r.height, fine, 0, r.height, mask)) {
-          this.app.drawer.draw(call, this.out.framebuffer, [0, y, r.width, rows]);
+          this.app.drawer.draw(call, full.framebuffer, [0, y, r.width, rows]);
           this.app.drawer.submit();
         }
       } finally {
         tex.dispose();
       }
-      applyRefinement(mask, data, coarser, this.out.read());
+      applyRefinement(mask, data, coarser, full.readLevels());
       eligible = mask.bytes;
     }
-    return data;
   }
 
   dispose(): void {
     this.out.dispose();
     this.a?.dispose();
     this.b?.dispose();
+    this.refFull?.dispose();
+    this.refHalf?.dispose();
   }
 }

@@ -53,7 +53,11 @@ function method(d: ReportData): string[] {
       'pixel (`textureGrad` with the analytic footprint divided by N, trilinear, the highest anisotropy): the shares tile the pixel, so N only ' +
       'has to resolve edges and the filter\'s shape, not the hundreds of texels a horizon pixel covers. Deliberately imperfect paths take their ' +
       'correct form there (`texture()` lookups and hardware or quad footprints become the analytic `textureGrad`), so variants of one technique ' +
-      'share one reference. Then it **refines** (`refine` levels, 2 by default): the 2×2 quad of a pixel where the reference at N/2 and at N differ by ' +
+      'share one reference. ' +
+      (c.float
+        ? 'The rays\' mean is kept unrounded (an RGBA32F target): the estimate, the refinement and every metric against the reference read its fraction of a level, not 8-bit rounding. '
+        : 'The rays\' mean is rounded to 8 bits (this GPU renders to no float target): the estimate and every metric against the reference include that rounding. ') +
+      'Then it **refines** (`refine` levels, 2 by default): the 2×2 quad of a pixel where the reference at N/2 and at N differ by ' +
       `${REFINE_THRESHOLD} levels or more in a channel is drawn again at 2N, and at 4N where N and 2N still do; its estimate is then the last two ` +
       'levels\' (`src/app/reference.ts`; whole quads, which the GPU runs together anyway: refining only the pixel leaves beside it those whose N/2 and N agreed by chance). `quality=brute` keeps the former mode, every fetch at the finest mip level, never refined. Convergence, triplanar, orbit view, ' +
       `${c.half}×${c.half} against ${c.n}×${c.n} rays (${refinedText(c.refined)}): reference PSNR ${db(c.psnr)} dB (away from silhouettes ${db(c.interiorPsnr)} dB) / SSIM ` +
@@ -69,7 +73,7 @@ function method(d: ReportData): string[] {
       'display-encoded colours; the non-linear blends of tiling-virtual, tiling-hex and tiling-histogram), shading the filtered colour differs ' +
       'from averaging shaded texels, and that bias is common to N/2 and N. README "The reference" gives it against brute force at N = 64 on a ' +
       'horizon crop: larger than the floor there. Near the horizon, read "resolved" with that in mind.',
-    '- **Metrics.** PSNR over RGB (8-bit, ∞ for identical images); SSIM as Wang et al. 2004 define it: 11×11 Gaussian window (σ = 1.5, ' +
+    '- **Metrics.** PSNR over RGB (in 8-bit levels, ∞ for identical images); SSIM as Wang et al. 2004 define it: 11×11 Gaussian window (σ = 1.5, ' +
       'normalised), K1 = 0.01, K2 = 0.03, on Rec. 601 luma, mean over the windows wholly inside the image, no downsampling (`src/metrics/ssim.ts`, ' +
       'checked against an independent implementation in `tests/ssim.test.ts`). Over a region (seams, silhouettes): PSNR of the region\'s ' +
       'pixels, SSIM as the mean of the SSIM map over windows centred in the region.',

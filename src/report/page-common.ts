@@ -43,10 +43,10 @@ export function axes(lab: Lab): { planes: Uint8Array; id: Uint8Array; aligned: M
   return { planes: channel(img, 0), id, aligned: maskOf(channel(img, 2), (v) => v > 127), exact: maskOf(channel(img, 2), (v) => v > 223), textured: maskOf(id, (v) => v > 0) };
 }
 
-/** A reference image and, for its noise floor, the same reference at N/2. */
+/** A reference image and, for its noise floor, the same reference at N/2: unrounded levels (ReferenceImage.levels). */
 export interface Ref {
-  data: Uint8Array;
-  half?: Uint8Array;
+  data: Float32Array;
+  half?: Float32Array;
 }
 
 /** References the table rendered, by technique, with the parameters they were rendered with. */
@@ -59,7 +59,7 @@ export async function reference(lab: Lab): Promise<Ref> {
   const hit = references.get(s.technique);
   if (hit && hit.key === paramKey(s.params)) return hit;
   const r = await lab.reference();
-  return { data: r.data, half: r.noise?.image };
+  return { data: r.levels, half: r.noise?.levels };
 }
 
 /** Textured pixels away from every object-id edge: where only texture filtering can differ from the reference. */

@@ -31,14 +31,14 @@ export async function selfAgreement(lab: Lab, slugs: string[], n: number, params
     await show(lab, slug, { ...VIEWS.orbit, view: 'shaded', ...(params[slug] ?? {}) });
     const t0 = performance.now();
     const r = await lab.reference({ samples: n });
-    const half = r.noise?.image ?? r.data;
-    out.push({ technique: slug, n, half: r.noise?.n ?? n, whole: psnr(half, r.data), interior: regionMetrics(half, r.data, w, h, interior).psnr, seconds: (performance.now() - t0) / 1000, refined: r.noise?.refined ?? [] });
+    const half = r.noise?.levels ?? r.levels;
+    out.push({ technique: slug, n, half: r.noise?.n ?? n, whole: psnr(half, r.levels), interior: regionMetrics(half, r.levels, w, h, interior).psnr, seconds: (performance.now() - t0) / 1000, refined: r.noise?.refined ?? [] });
   }
   return out;
 }
 
-/** Pixels of a crop out of a full RGBA8 image (bottom-up rows). */
-const cropOf = (px: Uint8Array, width: number, [x, y, cw, ch]: Crop): Uint8Array =>
+/** Pixels of a crop out of a full RGBA image (bottom-up rows). */
+const cropOf = (px: Float32Array, width: number, [x, y, cw, ch]: Crop): Float32Array =>
   cutRect(px, { x: 0, y: 0, width, height: px.length / (4 * width) }, { x, y, width: cw, height: ch });
 
 export interface Bias {
@@ -55,8 +55,8 @@ export interface Bias {
   meanDiff: number;
 }
 
-/** The mean of an RGBA8 image's RGB values. */
-function meanRgb(px: Uint8Array): number {
+/** The mean of an RGBA image's RGB values. */
+function meanRgb(px: Float32Array): number {
   let s = 0;
   for (let i = 0; i < px.length; i += 4) s += (px[i] ?? 0) + (px[i + 1] ?? 0) + (px[i + 2] ?? 0);
   return s / Math.max(1, (3 * px.length) / 4);
@@ -67,16 +67,16 @@ export async function bias(lab: Lab, technique: string, crop: Crop, n: number, b
   const { width: w } = await show(lab, technique, { ...VIEWS.orbit, view: 'shaded', ...params });
   const ref = await lab.reference({ samples: n, crop });
   const brute = await lab.reference({ samples: bruteN, quality: 'brute', crop });
-  const c = (px: Uint8Array | undefined): Uint8Array => cropOf(px ?? new Uint8Array(0), w, crop);
+  const c = (px: Float32Array | undefined): Float32Array => cropOf(px ?? new Float32Array(0), w, crop);
   return {
     technique,
     crop,
     n,
     bruteN,
-    vsBrute: psnr(c(ref.data), c(brute.data)),
-    floor: psnr(c(ref.noise?.image), c(ref.data)),
-    bruteFloor: psnr(c(brute.noise?.image), c(brute.data)),
-    meanDiff: meanRgb(c(ref.data)) - meanRgb(c(brute.data)),
+    vsBrute: psnr(c(ref.levels), c(brute.levels)),
+    floor: psnr(c(ref.noise?.levels), c(ref.levels)),
+    bruteFloor: psnr(c(brute.noise?.levels), c(brute.levels)),
+    meanDiff: meanRgb(c(ref.levels)) - meanRgb(c(brute.levels)),
   };
 }
 
@@ -130,8 +130,8 @@ export interface TruthError {
  */
 export async function truthError(lab: Lab, technique: string, crop: Crop, n: number, truthN: number, params: Record<string, unknown> = {}): Promise<TruthError> {
   const { width: w } = await show(lab, technique, { ...VIEWS.orbit, view: 'shaded', ...params });
-  const c = (px: Uint8Array | undefined): Uint8Array => cropOf(px ?? new Uint8Array(0), w, crop);
-  const truth = c((await lab.reference({ samples: truthN, refine: 0, crop, noise: false })).data);
+  const c = (px: Float32Array | undefined): Float32Array => cropOf(px ?? new Float32Array(0), w, crop);
+  const truth = c((await lab.reference({ samples: truthN, refine: 0, crop, noise: false })).levels);
   const ref = await lab.reference({ samples: n, crop });
   const plain = await lab.reference({ samples: n, refine: 0, crop });
   return {
@@ -139,10 +139,10 @@ export async function truthError(lab: Lab, technique: string, crop: Crop, n: num
     crop,
     n,
     truthN,
-    vsTruth: psnr(c(ref.data), truth),
-    floor: psnr(c(ref.noise?.image), c(ref.data)),
-    plain: psnr(c(plain.data), truth),
-    plainFloor: psnr(c(plain.noise?.image), c(plain.data)),
+    vsTruth: psnr(c(ref.levels), truth),
+    floor: psnr(c(ref.noise?.levels), c(ref.levels)),
+    plain: psnr(c(plain.levels), truth),
+    plainFloor: psnr(c(plain.noise?.levels), c(plain.levels)),
     refined: ref.noise?.refined ?? [],
   };
 }

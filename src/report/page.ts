@@ -33,8 +33,8 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
       last = performance.now();
     },
     onReference: (slug, p, img, ref) => {
-      references.set(slug, { key: paramKey(p), data: ref.data, half: ref.noise?.image });
-      regions[slug] = regionMetrics(img, ref.data, w, h, interior, ref.noise?.image);
+      references.set(slug, { key: paramKey(p), data: ref.levels, half: ref.noise?.levels });
+      regions[slug] = regionMetrics(img, ref.levels, w, h, interior, ref.noise?.levels);
       const now = performance.now();
       const refined = ref.noise?.refined.map((l) => `${l.pixels} px at ${l.n}×${l.n}`).join(', ');
       progress(`reference ${Object.keys(regions).length}/${slugs.length}, ${slug}: ${((now - last) / 1000).toFixed(1)} s${refined ? ` (refined ${refined})` : ''}`);
@@ -55,11 +55,11 @@ export async function convergence(lab: Lab, n: number): Promise<ReportData['refe
     const t0 = performance.now();
     const r = await lab.reference({ quality });
     const seconds = (performance.now() - t0) / 1000;
-    const a = r.noise?.image ?? r.data;
-    return { r, psnr: psnr(a, r.data), ssim: ssim(a, r.data, w, h), interiorPsnr: regionMetrics(a, r.data, w, h, interior).psnr, seconds };
+    const a = r.noise?.levels ?? r.levels;
+    return { r, psnr: psnr(a, r.levels), ssim: ssim(a, r.levels, w, h), interiorPsnr: regionMetrics(a, r.levels, w, h, interior).psnr, seconds };
   };
   const { r, ...ref } = await agree('reference');
   const { r: _brute, ...brute } = await agree('brute');
-  return { n, half: r.noise?.n ?? n, ...ref, refined: r.noise?.refined ?? [], brute, png: pngDataUrl(r.data, w, h) };
+  return { n, half: r.noise?.n ?? n, ...ref, refined: r.noise?.refined ?? [], float: r.float, brute, png: pngDataUrl(r.data, w, h) };
 }
 export { repetition } from './page-repetition';

@@ -2,13 +2,13 @@
 // metrics/image-metrics.ts: PSNR over the RGB of the masked pixels; SSIM as the mean of the
 // Gaussian-window SSIM map (metrics/ssim.ts) over the windows centred on masked pixels. With an
 // all-true mask both equal the whole-image values. Pure code.
-import { maskPixels, psnr } from '../metrics/image-metrics';
+import { type Pixels, maskPixels, psnr } from '../metrics/image-metrics';
 import { ssimGaussian } from '../metrics/ssim';
 import type { Region } from './types';
 
-type Px = Uint8Array | Uint8ClampedArray;
+type Px = Pixels;
 
-/** The SSIM map of two RGBA8 images and the pixel each map entry is centred on. */
+/** The SSIM map of two RGBA images and the pixel each map entry is centred on. */
 export function ssimMap(a: Px, b: Px, width: number, height: number): { data: ArrayLike<number>; width: number; height: number; scale: number; offset: number } {
   const m = ssimGaussian(a, b, width, height);
   return { data: m.map, width: m.mapWidth, height: m.mapHeight, scale: 1, offset: m.offset };
@@ -30,8 +30,8 @@ function metricsOver(a: Px, b: Px, width: number, height: number, mask?: ArrayLi
   let pixels = 0;
   for (let p = 0; p < width * height; p++) if (inMask(p)) pixels++;
   if (pixels === 0) return { pixels, psnr: NaN, ssim: NaN };
-  const pa = mask ? maskPixels(Uint8Array.from(a), inMask) : a;
-  const pb = mask ? maskPixels(Uint8Array.from(b), inMask) : b;
+  const pa = mask ? maskPixels(a, inMask) : a;
+  const pb = mask ? maskPixels(b, inMask) : b;
   const map = ssimMap(a, b, width, height);
   let sum = 0;
   let n = 0;

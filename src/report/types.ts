@@ -259,6 +259,8 @@ export interface ReportData {
     seconds: number;
     /** The reference's refinement levels: pixels drawn again, at what N (empty: none needed, or refine=0). */
     refined: { n: number; pixels: number }[];
+    /** Whether the reference kept unrounded levels (RGBA32F; ReferenceImage.float); absent in older data: 8-bit. */
+    float?: boolean;
     brute: { psnr: number; ssim: number; interiorPsnr: number; seconds: number };
   };
   blend: BlendRow[];
