@@ -203,7 +203,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     for (let i = 0; i < plain.levels.length; i++) {
       const v = plain.levels[i] ?? 0;
       if (Math.abs(v - Math.round(v)) > 0.01) fractional++;
-      if (Math.abs(v - (plain.data[i] ?? 0)) > 0.5 + 1e-4) offByMore++;
+      if (!(Math.abs(v - (plain.data[i] ?? 0)) <= 0.5 + 1e-4)) offByMore++; // NaN counts
     }
     for (let p = 0; p < px; p++) {
       const m = quadOf(p).some((q) => diff(half, plain.levels, q) >= threshold);
@@ -224,12 +224,13 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
       if (x >= cx && x < cx + cw && y >= cy && y < cy + ch) {
         if (diff(cropped.data, two.data, p) !== 0 || diff(cropped.levels, two.levels, p) !== 0) cropWrong++;
         if (quadOf(p).some((q) => diff(half, plain.levels, q) >= threshold)) inCrop++;
-      } else if (diff(cropped.data, new Uint8Array(4 * px), p) !== 0) beside++;
+      } else if (diff(cropped.data, new Uint8Array(4 * px), p) !== 0 || diff(cropped.levels, new Float32Array(4 * px), p) !== 0) beside++;
     }
     const pair = (x: { levels: Float32Array; noise?: { levels: Float32Array } }) => [Array.from(x.noise?.levels ?? []), Array.from(x.levels)];
     const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === two.data[i]);
-    return { fractional, offByMore, values: plain.levels.length, cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
+    return { float: plain.float, fractional, offByMore, values: plain.levels.length, cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
   }, [REFINE_THRESHOLD, w] as const);
+  expect(r.float, 'the reference draws to RGBA32F (EXT_color_buffer_float; SwiftShader has it)').toBe(true);
   expect(r.fractional, `values of ${r.values} off a whole level by more than 0.01`).toBeGreaterThan(r.values / 10);
   expect(r.offByMore, 'bytes more than half a level from their levels').toBe(0);
   expect(r.masked, `${r.masked} of ${r.px} pixels`).toBeGreaterThan(0);

@@ -38,6 +38,8 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
   let targets = 0;
   /** Each offscreen target's pixels (RGBA8): what the refinement reads back and writes. */
   const images = new Map<string, Float32Array>();
+  /** What each target was created with (the reference's are float). */
+  const floats = new Map<string, boolean>();
   const masks: { texture: WebGLTexture; disposed: boolean }[] = [];
   const scene: CompositorScene = {
     tech: A,
@@ -71,8 +73,9 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
       draw: (call, target, scissor) =>
         void drawn.push({ program: String((call.info as unknown as { program: string }).program), view: call.uniforms.view, target: name(target), scissor, uniforms: call.uniforms, mask: call.mask }),
     },
-    createTarget: (): Target => {
+    createTarget: (opts): Target => {
       const id = `target${targets++}`;
+      floats.set(id, opts?.float === true);
       let size = '';
       images.set(id, new Float32Array(0));
       return {
@@ -98,7 +101,7 @@ function setup(over: { params?: Record<string, unknown>; compileErrors?: Record<
       return m;
     },
   };
-  return { compositor: new Compositor(deps), drawn, pins, compiled, diffs, scene, images, masks };
+  return { compositor: new Compositor(deps), drawn, pins, compiled, diffs, scene, images, masks, floats };
 }
 
 describe('Compositor', () => {
@@ -324,11 +327,12 @@ describe('Compositor', () => {
 
   it('refines: after N and N/2 it draws again at 2N, then 4N, only the pixels where the two still disagree', () => {
     const [w, h, n] = [40, 20, 4];
-    const { compositor, drawn, scene, images, masks } = setup({ params: { quality: 'reference', samples: n, refine: 2 }, width: w, height: h });
+    const { compositor, drawn, scene, images, masks, floats } = setup({ params: { quality: 'reference', samples: n, refine: 2 }, width: w, height: h });
     const frames = Math.ceil(h / referenceStripRows(h, n)) + Math.ceil(h / referenceStripRows(h, n / 2));
     for (let i = 0; i < frames; i++) expect(compositor.draw()).toBe(false); // N and N/2 drawn, refinement to come
     expect(referenceProgress.label).toContain('2×2 for where to refine');
     expect(referenceProgress.active).toBe(true); // every strip of N and N/2 drawn, and the bar stays: levels may follow
+    expect([...floats]).toEqual([['target0', true], ['target1', true]]); // N and N/2 keep their fractions of a level
     // what the GPU drew (unrounded levels): N/2 and N agree except at two pixels (row 3, x 5: 2 levels,
     // the threshold; row 15, x 30: 4 levels) and differ by 1.9 levels, below it, at a third (which
     // rounded to bytes would read 2)

@@ -73,6 +73,8 @@ interface Refining {
   done: number;
   settled: boolean;
   eligible?: Uint8Array;
+  /** The estimate's coarser levels from the first level on, kept here: the N/2 target (written back for view=noise) would round-trip them through /255 and x255. */
+  coarser?: Float32Array;
   level?: { n: number; mask: PixelMask; texture: { texture: WebGLTexture; dispose(): void }; strips: [number, number][]; next: number };
 }
 
@@ -174,11 +176,12 @@ export class ReferenceView {
     if (!run || !full || !half) return void (r.settled = true);
     if (!r.level) {
       const data = full.readLevels();
-      const coarser = half.readLevels();
+      const coarser = r.coarser ?? half.readLevels();
       const mask = r.done < levels ? refinementMask(scene.width, scene.height, data, coarser, r.eligible) : undefined;
       if (!mask || mask.count === 0) return void (r.settled = true);
       applyRefinement(mask, data, coarser, data); // where masked the N/2 image takes N's pixels (N's are drawn again)
       half.writeLevels(coarser);
+      r.coarser = coarser;
       const fine = n * 2 ** (r.done + 1);
       const strips = passStrips(scene.width, scene.height, fine, 0, scene.height, mask);
       r.level = { n: fine, mask, texture: this.deps.createMask(scene.width, scene.height, mask.bytes), strips, next: 0 };

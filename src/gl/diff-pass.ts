@@ -16,7 +16,8 @@ uniform float u_gain;
 out vec4 outColor;
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
-    vec3 d = abs(texelFetch(u_a, p, 0).rgb - texelFetch(u_b, p, 0).rgb);
+    // clamped: the reference's float targets keep values beyond 0..1, which its bytes and levels do not
+    vec3 d = abs(clamp(texelFetch(u_a, p, 0).rgb, 0.0, 1.0) - clamp(texelFetch(u_b, p, 0).rgb, 0.0, 1.0));
     outColor = vec4(heatColor(max(d.r, max(d.g, d.b)) * u_gain), 1.0);
 }
 `;

@@ -56,8 +56,9 @@ export class RenderTarget {
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
   }
 
-  /** Scale its lower-left width x height region up onto the whole of a to.width x to.height target (linear). */
+  /** Scale its lower-left width x height region up onto the whole of a to.width x to.height target (linear); a float one through its RGBA8 copy. */
   blitScaled(width: number, height: number, target: WebGLFramebuffer | null, to: { width: number; height: number }): void {
+    if (this.float) return this.converted().blitScaled(width, height, target, to);
     const gl = this.gl;
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.framebuffer);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, target);
@@ -97,7 +98,10 @@ export class RenderTarget {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
     gl.readPixels(0, 0, this.width, this.height, gl.RGBA, gl.FLOAT, px);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    for (let i = 0; i < px.length; i++) px[i] = Math.min(255, Math.max(0, (px[i] ?? 0) * 255)); // clamped as RGBA8 would
+    for (let i = 0; i < px.length; i++) {
+      const v = (px[i] ?? 0) * 255;
+      px[i] = v > 0 ? Math.min(255, v) : 0; // clamped as RGBA8 would, NaN to 0 as the GPU's bytes
+    }
     return px;
   }
 
