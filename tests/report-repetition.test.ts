@@ -1,7 +1,7 @@
 // The repetition section's markdown: targets judged from the rows, and the lines that explain the
 // missed ones from the page's own extra measurements (absent from older data).
 import { describe, expect, it } from 'vitest';
-import { breakingAllCues, repetitionSection } from '../src/report/markdown-repetition';
+import { breakingAllCues, claim8Again, repetitionSection } from '../src/report/markdown-repetition';
 import type { RepetitionData, RepetitionRow } from '../src/report/repetition-types';
 
 const row = (technique: string, blend: string | undefined, o: Partial<RepetitionRow>): RepetitionRow => ({
@@ -38,6 +38,26 @@ describe('repetition section', () => {
     const why = [{ texture: 'bricks', histogramAt0: { contrast: 0.97, w1: 1.81 }, histogramMagnified: { contrast: 1.007, w1: 0.54 }, hexGain: { gain: 0.8, contrast: 0.954, w1: 1.09 }, hexNoGain: { gain: 0.5, contrast: 0.924, w1: 1.69 } }];
     const md = repetitionSection({ ...data, why }).join('\n');
     expect(md).toContain("without the gain (0.5: the weights as Mikkelsen's w^k times luminance alone) bricks 0.924 (W1 1.69); with gain 0.8 it is bricks 0.954");
+  });
+});
+
+describe('claim 8 judged again', () => {
+  it('ranks by the ratio to the repeat of the same interleaved measurement, not by milliseconds of different ones', () => {
+    const stones = (r: RepetitionRow): RepetitionRow => ({ ...r, texture: 'stones' });
+    const d: RepetitionData = {
+      lagPx: 60,
+      rows: [
+        stones(row('tiling-repeat', undefined, { phase: 1, grid: 0.98, features: 1, w1: 0, vsRepeat: 1 })),
+        // the variance blend's measurement ran in a quieter minute: fewer milliseconds, a larger ratio
+        stones(row('tiling-virtual', 'linear', { ms: 99.6, vsRepeat: 1.65, contrast: 0.968 })),
+        stones(row('tiling-virtual', 'variance', { ms: 95.1, vsRepeat: 1.73, contrast: 1.032 })),
+        stones(row('tiling-hex', 'linear', { ms: 90, vsRepeat: 2.5, contrast: 0.95 })),
+      ],
+    };
+    const r = claim8Again(d);
+    expect(r.best).toMatchObject({ technique: 'tiling-virtual', blend: 'linear' });
+    expect(r.text).toContain('best = the cheapest that passes: **tiling-virtual blend=linear** (1.65x the repeat)');
+    expect(r.text).toContain('Verdict: confirmed');
   });
 });
 

@@ -84,12 +84,19 @@ function whyLines(d: RepetitionData): string[] {
   ];
 }
 
-/** Claim 8 over every method and blend: the cheapest (SwiftShader time) that breaks the phase cue and keeps the contrast. */
+/**
+ * Claim 8 over every method and blend: the cheapest that breaks the phase cue and keeps the
+ * contrast. Cheapest by the ratio to the plain repeat (`vsRepeat`), which the text prints: each
+ * blend is timed in its own interleaved measurement, so absolute milliseconds of two blends come
+ * from different minutes of a shared CPU (session 19: tiling-virtual variance at 1.73x the repeat
+ * was ranked below linear at 1.65x on its milliseconds, and the verdict flipped).
+ */
 export function claim8Again(d: RepetitionData, texture = 'stones'): { best?: RepetitionRow; text: string } {
   const rows = d.rows.filter((r) => r.texture === texture && r.technique !== 'tiling-repeat');
   const good = rows.filter((r) => brokenBy(d, r).includes('phase') && r.contrast >= REPETITION_TARGETS.claimContrast);
-  const best = [...good].sort((a, b) => a.ms - b.ms)[0];
-  const all3 = good.filter((r) => brokenBy(d, r).length === 3).sort((a, b) => a.ms - b.ms)[0];
+  const cheapest = (a: RepetitionRow, b: RepetitionRow): number => a.vsRepeat - b.vsRepeat;
+  const best = [...good].sort(cheapest)[0];
+  const all3 = good.filter((r) => brokenBy(d, r).length === 3).sort(cheapest)[0];
   const text =
     `Claim 8 ("Method B is the best real-time choice") judged again by the same rule over every method and blend (${texture}, top view, ` +
     `SwiftShader): quality = breaks the phase cue and keeps >= ${REPETITION_TARGETS.claimContrast} of the repeat's contrast; best = the cheapest that passes: ` +
