@@ -8,6 +8,9 @@ const row = (technique: string, blend: string | undefined, o: Partial<Repetition
   texture: 'bricks', technique, blend, phase: 0, grid: 0, features: 0, featuresChance: 0.6, contrast: 1, w1: 1, fetches: 3, table: 0, ms: 2, vsRepeat: 2, ...o,
 });
 
+/** The same row on the stones texture. */
+const stones = (r: RepetitionRow): RepetitionRow => ({ ...r, texture: 'stones' });
+
 const data: RepetitionData = {
   lagPx: 60,
   rows: [
@@ -43,7 +46,6 @@ describe('repetition section', () => {
 
 describe('claim 8 judged again', () => {
   it('ranks by the ratio to the repeat of the same interleaved measurement, not by milliseconds of different ones', () => {
-    const stones = (r: RepetitionRow): RepetitionRow => ({ ...r, texture: 'stones' });
     const d: RepetitionData = {
       lagPx: 60,
       rows: [
@@ -63,7 +65,6 @@ describe('claim 8 judged again', () => {
 
 describe('the methods that break every cue on every texture', () => {
   it('keeps a method only where it breaks all three on each texture, labelled as the table labels it', () => {
-    const stones = (r: RepetitionRow): RepetitionRow => ({ ...r, texture: 'stones' });
     const both: RepetitionData = {
       lagPx: 60,
       rows: [

@@ -185,12 +185,8 @@ export interface ReferenceImage {
   noise?: ReferenceNoise;
 }
 
-/** An image of a pass: its bytes and its levels (ReferenceImage.data, .levels). */
-interface Drawn {
-  data: Uint8Array;
-  levels: Float32Array;
-  float: boolean;
-}
+/** An image of a pass: its bytes and its levels. */
+type Drawn = Pick<ReferenceImage, 'data' | 'levels' | 'float'>;
 
 /** [x, y, width, height] in pixels, y from the bottom (GL): a region rendered alone. */
 export type Crop = readonly [number, number, number, number];

@@ -6,10 +6,8 @@ import { type Pixels, maskPixels, psnr } from '../metrics/image-metrics';
 import { ssimGaussian } from '../metrics/ssim';
 import type { Region } from './types';
 
-type Px = Pixels;
-
 /** The SSIM map of two RGBA images and the pixel each map entry is centred on. */
-export function ssimMap(a: Px, b: Px, width: number, height: number): { data: ArrayLike<number>; width: number; height: number; scale: number; offset: number } {
+export function ssimMap(a: Pixels, b: Pixels, width: number, height: number): { data: ArrayLike<number>; width: number; height: number; scale: number; offset: number } {
   const m = ssimGaussian(a, b, width, height);
   return { data: m.map, width: m.mapWidth, height: m.mapHeight, scale: 1, offset: m.offset };
 }
@@ -18,14 +16,14 @@ export function ssimMap(a: Px, b: Px, width: number, height: number): { data: Ar
  * PSNR and SSIM of a against b over the pixels where mask is non-zero (NaN when empty); with
  * `half` (b's reference at N/2) also b's noise floor over the same pixels.
  */
-export function regionMetrics(a: Px, b: Px, width: number, height: number, mask?: ArrayLike<number>, half?: Px): Region {
+export function regionMetrics(a: Pixels, b: Pixels, width: number, height: number, mask?: ArrayLike<number>, half?: Pixels): Region {
   const r = metricsOver(a, b, width, height, mask);
   if (!half || r.pixels === 0) return r;
   const f = metricsOver(half, b, width, height, mask);
   return { ...r, floor: { psnr: f.psnr, ssim: f.ssim } };
 }
 
-function metricsOver(a: Px, b: Px, width: number, height: number, mask?: ArrayLike<number>): Region {
+function metricsOver(a: Pixels, b: Pixels, width: number, height: number, mask?: ArrayLike<number>): Region {
   const inMask = (p: number): boolean => (mask ? Boolean(mask[p]) : true);
   let pixels = 0;
   for (let p = 0; p < width * height; p++) if (inMask(p)) pixels++;
