@@ -155,7 +155,7 @@ export const refine: FloatParam = {
   step: 1,
   default: 2,
   uniform: false,
-  help: 'quality=reference draws again at 2N the pixels where N/2 and N disagree by 3 levels or more (8-bit, any channel), then at 4N where N and 2N still do, up to this many times (0 = plain N x N; brute force is never refined)',
+  help: 'quality=reference draws again at 2N the pixels where N/2 and N disagree by 2 levels or more (REFINE_THRESHOLD: unrounded 8-bit levels, any channel), then at 4N where N and 2N still do, up to this many times (0 = plain N x N; brute force is never refined)',
 };
 
 export const refLight: ChoiceParam = {

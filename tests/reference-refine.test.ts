@@ -15,6 +15,7 @@ import {
   startProgress,
   stepProgress,
 } from '../src/app/reference';
+import { refine } from '../src/scene-params';
 
 const rgba = (w: number, h: number, v: number) => new Uint8Array(w * h * 4).fill(v);
 const set = (px: Uint8Array, w: number, x: number, y: number, c: number, v: number) => void (px[4 * (y * w + x) + c] = v);
@@ -92,6 +93,10 @@ describe('reference refinement', () => {
     expect(crop[0]).toEqual([7, step - 7 % step]);
     expect(crop.slice(1).every(([y]) => y % step === 0)).toBe(true);
     expect(crop.map(([, r]) => r).reduce((a, b) => a + b, 0)).toBe(50);
+  });
+
+  it('the refine parameter\'s help states the threshold the rule applies', () => {
+    expect(refine.help).toContain(`disagree by ${REFINE_THRESHOLD} levels or more`);
   });
 
   it('checks the levels asked for: 0..3, the page\'s `refine` by default', () => {
