@@ -1,6 +1,6 @@
 // How converged the ground-truth reference is: node scripts/reference-check.mjs [--size WxH] [--n N]
 //   [--brute N] [--techniques a,b] [--refine L] [--light encoded|linear] [--crops horizon,object] [--no-self] [--no-bias]
-//   [--timing] [--truth N]
+//   [--timing] [--truth N] [--set name=value,name=value]
 // Prints, per technique, the reference at N/2 against N (orbit view; whole image and textured
 // pixels away from silhouettes), then the reference against brute force at a high count on a
 // 64x64 crop at the horizon and one on an object. With --timing only: what the report's cost table
@@ -8,6 +8,8 @@
 // estimate (the report's reference before the refined one) against the default refined reference.
 // With --truth N (default --no-self --no-bias, --techniques as given): the reference at --n against
 // the same mode at N x N rays (plain) on the crops, beside what its floor claims there.
+// --set: technique parameters for the self-agreement and --truth runs (e.g. --set contrast=0), on top
+// of each technique's defaults.
 // Starts its own Vite dev server (as the report).
 import { createServer } from 'vite';
 import { chromium } from 'playwright-core';
@@ -26,6 +28,15 @@ const light = arg('light', undefined); // reflight: how the reference averages (
 const cropNames = arg('crops', 'horizon,object').split(',');
 const timing = process.argv.includes('--timing');
 const truthN = arg('truth', undefined);
+const set = Object.fromEntries(
+  (arg('set', '') || '')
+    .split(',')
+    .filter(Boolean)
+    .map((kv) => {
+      const [k = '', v = ''] = kv.split('=');
+      return [k, v !== '' && Number.isFinite(Number(v)) ? Number(v) : v];
+    }),
+);
 
 const server = await createServer({ server: { port: 0, host: '127.0.0.1', hmr: false, watch: null }, logLevel: 'error' });
 await server.listen();
@@ -45,7 +56,7 @@ try {
     Object.fromEntries(window.lab.techniques().map((t) => [t.slug, Object.fromEntries(t.params.filter((p) => /^ch\d$/.test(p.name)).map((p) => [p.name, p.default]))])),
   );
   const extra = Object.fromEntries(
-    Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}), ...(refine === undefined ? {} : { refine: Number(refine) }), ...(light === undefined ? {} : { reflight: light }) }]),
+    Object.entries(channels).map(([s, ch]) => [s, { ...ch, ...(s === 'ray-differentials' ? { left: 'same' } : {}), ...(refine === undefined ? {} : { refine: Number(refine) }), ...(light === undefined ? {} : { reflight: light }), ...set }]),
   );
   if (timing) {
     const all = only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
@@ -60,7 +71,7 @@ try {
     }
     console.log(`  ${'all'.padEnd(18)} brute ${brute.toFixed(1).padStart(6)}  refined ${refined.toFixed(1).padStart(6)}  (${(refined / brute).toFixed(2)}x)`);
   }
-  if (!timing && truthN === undefined) console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`}${light === undefined ? '' : `, reflight=${light}`} (PSNR dB)`);
+  if (!timing && truthN === undefined) console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`}${light === undefined ? '' : `, reflight=${light}`}${Object.keys(set).length ? `, ${JSON.stringify(set)}` : ''} (PSNR dB)`);
   for (const s of slugs) {
     const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
     console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s; refined ${r.refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ') || 'none'})`);
