@@ -325,6 +325,56 @@ test('reflight=linear: the reference averages and filters in linear light, so at
   expect(consoleErrors).toEqual([]);
 });
 
+test('refgrid=adaptive: where a pixel\'s footprint is long the rays follow it, nearer brute force at the horizon than the N x N grid; the sky keeps N x N; the page shows either alike', async ({ page, consoleErrors }) => {
+  test.setTimeout(300_000);
+  const [w, h] = [160, 90];
+  await openLab(page, `technique=triplanar&t=2&samples=8&size=${w}x${h}`);
+  // the horizon band (GL rows from the bottom) as in the reflight test, and the sky above it
+  const band = [0, 48, w, 20] as const;
+  const sky = [0, 80, w, 10] as const;
+  const r = await page.evaluate(async ([band, sky, w]) => {
+    const lab = window.lab;
+    if (!lab) throw new Error('no lab');
+    const pixels = ([x0, y0, cw, ch]: readonly number[]) => {
+      const out: number[] = [];
+      for (let y = y0 ?? 0; y < (y0 ?? 0) + (ch ?? 0); y++) for (let x = x0 ?? 0; x < (x0 ?? 0) + (cw ?? 0); x++) out.push((y * w + x) * 4);
+      return out;
+    };
+    const mean = (px: Float32Array, at: number[]) => at.reduce((s, i) => s + (px[i] ?? 0) + (px[i + 1] ?? 0) + (px[i + 2] ?? 0), 0) / (3 * at.length);
+    const inBand = pixels(band);
+    const brute = await lab.reference({ quality: 'brute', samples: 32, crop: [...band] });
+    const adaptive = await lab.reference({});
+    const square = await lab.reference({ aspect: 1 });
+    const differ = (at: number[]) => at.filter((i) => [0, 1, 2].some((c) => Math.abs((adaptive.levels[i + c] ?? 0) - (square.levels[i + c] ?? 0)) > 1e-4)).length;
+    await lab.set({ params: { refgrid: 'square' } });
+    const asked = await lab.reference({});
+    return {
+      adaptive: mean(adaptive.levels, inBand) - mean(brute.levels, inBand),
+      square: mean(square.levels, inBand) - mean(brute.levels, inBand),
+      bandDiffer: differ(inBand),
+      bandPixels: inBand.length,
+      skyDiffer: differ(pixels(sky)),
+      paramSame: asked.levels.every((v, i) => v === square.levels[i]),
+      squareData: Array.from(square.data),
+    };
+  }, [band, sky, w] as const);
+  console.log(`horizon band, reference N=8 minus brute force N=32: adaptive grid ${r.adaptive.toFixed(2)} levels, N x N ${r.square.toFixed(2)}; ${r.bandDiffer} of ${r.bandPixels} band pixels differ`);
+  expect(r.square, 'the N x N reference is darker than brute force at the horizon (the encoded bias)').toBeLessThan(-2);
+  expect(r.adaptive, 'the adaptive grid is darker too').toBeLessThan(0);
+  // measured: -2.52 against -3.20 levels at this size (at 480x270: -0.91 against -1.76, a 64x64 crop)
+  expect(Math.abs(r.adaptive), 'but nearer brute force: its shares filter the long footprints right').toBeLessThan(0.9 * Math.abs(r.square));
+  expect(r.bandDiffer, 'the grids differ where the footprint is long').toBeGreaterThan(r.bandPixels / 2);
+  expect(r.skyDiffer, 'where the pilot ray sees the sky the grid is N x N: the same image').toBe(0);
+  expect(r.paramSame, 'refgrid=square is lab.reference({ aspect: 1 })').toBe(true);
+  // the page's view with refgrid=square draws the same
+  await page.evaluate(() => window.lab?.set({ params: { quality: 'reference' } }));
+  const bar = page.locator('#reference-progress');
+  await expect(bar).toBeVisible();
+  await expect(bar).toBeHidden({ timeout: 120_000 });
+  expect(same(await captureCanvas(page), r.squareData), 'page reference vs lab.reference, refgrid=square').toBe(0);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('lab.measure: fetches, GPU time by timer query growing with a heavier shader, error vs reference, A vs B', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
   // objects=dominant: one evaluation per pixel, each method's own fetch count on the objects too

@@ -1,6 +1,6 @@
 // How converged the ground-truth reference is: node scripts/reference-check.mjs [--size WxH] [--n N]
 //   [--brute N] [--techniques a,b] [--refine L] [--light encoded|linear] [--crops horizon,object] [--no-self] [--no-bias]
-//   [--timing] [--truth N] [--set name=value,name=value]
+//   [--timing] [--truth N] [--set name=value,name=value]   (with --no-self, --techniques also picks the bias's)
 // Prints, per technique, the reference at N/2 against N (orbit view; whole image and textured
 // pixels away from silhouettes), then the reference against brute force at a high count on a
 // 64x64 crop at the horizon and one on an object. With --timing only: what the report's cost table
@@ -8,8 +8,8 @@
 // estimate (the report's reference before the refined one) against the default refined reference.
 // With --truth N (default --no-self --no-bias, --techniques as given): the reference at --n against
 // the same mode at N x N rays (plain) on the crops, beside what its floor claims there.
-// --set: technique parameters for the self-agreement and --truth runs (e.g. --set contrast=0), on top
-// of each technique's defaults.
+// --set: parameters for the self-agreement, --truth and bias runs (e.g. --set contrast=0, or
+// --set refgrid=square for the N x N grid everywhere), on top of each technique's defaults.
 // Starts its own Vite dev server (as the report).
 import { createServer } from 'vite';
 import { chromium } from 'playwright-core';
@@ -88,9 +88,11 @@ try {
     }
   }
   if (!timing && truthN === undefined && !process.argv.includes('--no-bias')) {
+    // with --no-self, --techniques picks the techniques of the bias (triplanar by default)
+    for (const t of process.argv.includes('--no-self') && only ? only.split(',') : ['triplanar'])
     for (const [name, crop] of Object.entries(crops).filter(([name]) => cropNames.includes(name))) {
-      const b = await page.evaluate(([c, n, m, extra]) => window.__ref.bias(window.lab, 'triplanar', c, n, m, extra), [crop, n, bruteN, light === undefined ? {} : { reflight: light }]);
-      console.log(`bias, triplanar${light === undefined ? '' : `, reflight=${light}`}, ${name} crop [${crop}]: reference N=${n} vs brute N=${bruteN}: ${b.vsBrute.toFixed(2)} dB; reference floor (N/2 vs N) ${b.floor.toFixed(2)} dB; brute floor (${bruteN / 2} vs ${bruteN}) ${b.bruteFloor.toFixed(2)} dB; mean difference ${b.meanDiff.toFixed(2)} levels`);
+      const b = await page.evaluate(([t, c, n, m, extra]) => window.__ref.bias(window.lab, t, c, n, m, extra), [t, crop, n, bruteN, { ...channels[t], ...(light === undefined ? {} : { reflight: light }), ...set }]);
+      console.log(`bias, ${t}${light === undefined ? '' : `, reflight=${light}`}${Object.keys(set).length ? `, ${JSON.stringify(set)}` : ''}, ${name} crop [${crop}]: reference N=${n} vs brute N=${bruteN}: ${b.vsBrute.toFixed(2)} dB; reference floor (N/2 vs N) ${b.floor.toFixed(2)} dB; brute floor (${bruteN / 2} vs ${bruteN}) ${b.bruteFloor.toFixed(2)} dB; mean difference ${b.meanDiff.toFixed(2)} levels`);
     }
   }
 } finally {

@@ -169,6 +169,17 @@ export const refLight: ChoiceParam = {
   help: 'how quality=reference and brute average: encoded = the rays\' display-encoded colours, the texture filtered as stored (the GPU\'s way); linear = the rays\' mean in linear light and the material filtered in linear light, unbiased against brute force where fog or shading is non-linear (the horizon), ~2x the time on SwiftShader',
 };
 
+export const refGrid: ChoiceParam = {
+  kind: 'choice',
+  group: 'view',
+  name: 'refgrid',
+  label: 'reference grid',
+  options: ['adaptive', 'square'],
+  default: 'adaptive',
+  uniform: false,
+  help: 'how quality=reference lays out its N x N rays in a pixel: adaptive = N·a columns by N/a rows (a = 1/4..4, per 2x2 quad from a pilot ray\'s footprint) so each ray\'s share is about as long as wide on the surface, which filters the horizon right and cheaper; square = N x N everywhere (brute force always)',
+};
+
 export const diffGain: FloatParam = {
   kind: 'float',
   group: 'view',
@@ -196,6 +207,6 @@ export const aspect: ChoiceParam = {
 };
 
 export const sceneParams = [camera, yaw, pitch, dist, scale, derivatives] as const;
-export const measureParams = [quality, samples, refine, refLight, diffGain] as const;
+export const measureParams = [quality, samples, refine, refLight, refGrid, diffGain] as const;
 export const samplerParams = [filter, aniso, res, budget] as const;
 export const layoutParams = [aspect] as const;

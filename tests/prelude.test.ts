@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Param } from '../src/params';
 import { buildFragment } from '../src/shaders/build';
-import { SHADERTOY_HEADER, buildPrelude, paramDeclarations } from '../src/shaders/prelude';
+import { MAIN_REFERENCE, REFERENCE_GLOBALS, SHADERTOY_HEADER, buildPrelude, paramDeclarations } from '../src/shaders/prelude';
 
 const params: Param[] = [
   { kind: 'float', name: 'k', label: 'k', min: 1, max: 128, step: 1, default: 8 },
@@ -33,5 +33,15 @@ describe('prelude', () => {
     expect(f.code).toContain('#line 1 1\nvoid mainImage');
     expect(f.code.indexOf('void main()')).toBeGreaterThan(f.code.indexOf('void mainImage'));
     expect(f.code).toContain('shadertoy_out_color = vec4(color.rgb, 1.0)');
+  });
+  it('a reference program declares the pilot\'s read-out and averages over its grid, not N x N; a plain one has neither', () => {
+    expect(buildPrelude(params, false, false, true)).toContain(REFERENCE_GLOBALS);
+    expect(buildPrelude(params, false, false, false)).not.toContain('g_refAniso');
+    expect(buildPrelude(params, true, false, true)).not.toContain('g_footprint');
+    expect(MAIN_REFERENCE).toContain('acc / float(grid.x * grid.y)');
+    // the grid and the pilot only where the lab's library is (LAB_REFERENCE): an imported shader keeps N x N
+    const pilot = MAIN_REFERENCE.indexOf('g_refAniso = 0.0');
+    expect(pilot).toBeGreaterThan(MAIN_REFERENCE.indexOf('#ifdef LAB_REFERENCE'));
+    expect(pilot).toBeLessThan(MAIN_REFERENCE.lastIndexOf('#endif'));
   });
 });

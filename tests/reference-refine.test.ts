@@ -2,6 +2,7 @@
 // the strips it draws them in, and how a level's image replaces the reference and its estimate.
 import { describe, expect, it } from 'vitest';
 import {
+  REFERENCE_GRID_ASPECT,
   REFINE_THRESHOLD,
   applyRefinement,
   checkReferenceRequest,
@@ -11,6 +12,7 @@ import {
   pixelMask,
   referenceProgress,
   referenceStripRows,
+  referenceUniforms,
   refinementMask,
   startProgress,
   stepProgress,
@@ -109,6 +111,17 @@ describe('reference refinement', () => {
     expect(checkReferenceRequest({ quality: 'brute' }, { refine: 2 }, 10, 10, 0).refine).toBe(0);
     expect(checkReferenceRequest({}, { quality: 'brute', refine: 2 }, 10, 10, 0).refine).toBe(0);
     expect(() => checkReferenceRequest({ quality: 'brute', refine: 1 }, {}, 10, 10, 0)).toThrow('never refined');
+  });
+
+  it('lays the rays out on the adaptive grid unless refgrid=square or the request says otherwise; brute force always N x N', () => {
+    expect(REFERENCE_GRID_ASPECT).toBe(4);
+    expect(checkReferenceRequest({}, {}, 10, 10, 0).aspect).toBe(REFERENCE_GRID_ASPECT);
+    expect(checkReferenceRequest({}, { refgrid: 'square' }, 10, 10, 0).aspect).toBe(1);
+    expect(checkReferenceRequest({ aspect: 2 }, { refgrid: 'square' }, 10, 10, 0).aspect).toBe(2);
+    expect(() => checkReferenceRequest({ aspect: 3 }, {}, 10, 10, 0)).toThrow('aspect must be one of 1, 2, 4, 8');
+    expect(referenceUniforms('reference', 8)).toEqual({ u_footprint: 1 / 8, u_refN: 8, u_refMasked: false, u_refAspect: REFERENCE_GRID_ASPECT });
+    expect(referenceUniforms('reference', 8, true, 1)).toMatchObject({ u_refMasked: true, u_refAspect: 1 });
+    expect(referenceUniforms('brute', 8, false, 4)).toEqual({ u_footprint: 0, u_refN: 8, u_refMasked: false, u_refAspect: 1 });
   });
 
   it('the bar is its last starter\'s: another render\'s steps, levels and end leave it alone', () => {

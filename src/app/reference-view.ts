@@ -16,6 +16,7 @@ import {
   endProgress,
   extendProgress,
   frozenAt,
+  gridAspect,
   halfN,
   passStrips,
   referenceMode,
@@ -111,8 +112,8 @@ export class ReferenceView {
     const key = JSON.stringify([this.deps.version(), scene.channelGeneration, scene.tech.slug, scene.params, scene.paused ? scene.time : 'running', w, h]);
     const restart = key !== this.key;
     const at = frozenAt(restart ? scene.time : this.at);
-    const call = run && drawCall({ ...at, ...referenceUniforms(mode, n) }, { ...run, params });
-    const callHalf = withHalf && run ? drawCall({ ...at, ...referenceUniforms(mode, halfN(n)) }, { ...run, params }) : undefined;
+    const call = run && drawCall({ ...at, ...referenceUniforms(mode, n, false, gridAspect(scene.params)) }, { ...run, params });
+    const callHalf = withHalf && run ? drawCall({ ...at, ...referenceUniforms(mode, halfN(n), false, gridAspect(scene.params)) }, { ...run, params }) : undefined;
     if (!call) {
       const plain = drawCall();
       if (plain) drawer.draw(plain);
@@ -189,7 +190,7 @@ export class ReferenceView {
       extendProgress(strips.length, refiningLabel(mask.count, fine), this);
     }
     const l = r.level;
-    const call = this.deps.drawCall({ ...at, ...referenceUniforms(mode, l.n, true) }, { ...run, params });
+    const call = this.deps.drawCall({ ...at, ...referenceUniforms(mode, l.n, true, gridAspect(scene.params)) }, { ...run, params });
     const [y, rows] = l.strips[l.next] ?? [0, 0];
     if (call && rows > 0) this.deps.drawer.draw({ ...call, mask: l.texture.texture }, full.framebuffer, [0, y, call.width, rows]);
     stepProgress(++this.strip, this);

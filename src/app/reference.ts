@@ -69,6 +69,20 @@ export interface ReferenceHost {
 const REFERENCE_FRAME_COST = 4;
 /** Anisotropy the reference asks for (clamped to what the GPU has): sub-ray footprints at the horizon are long and thin. */
 export const REFERENCE_ANISO = 16;
+/**
+ * The largest aspect of a reference's grid of rays (MAIN_REFERENCE): N*a columns by N/a rows, a a
+ * power of two from 1/4 to 4, chosen per 2x2 quad so that each ray's share is about as long as wide
+ * on the surface (1: always N x N, as before session 20). Session 20, 480x270 orbit view, N = 8
+ * against N = 4 away from silhouettes, N x N / up to 2 / up to 4: tiling-virtual 48.6 / 49.6 / 49.6 dB
+ * in 52 / 30 / 26 s, tiling-hex 51.1 / 51.7 / 51.8 dB in 56 / 30 / 25 s, triplanar 53.6 / 52.7 / 52.5 dB
+ * in 17 / 21 / 21 s; triplanar's horizon crop against brute force at N = 64: 38.8 / 41.7 / 42.9 dB,
+ * mean -1.76 / -1.08 / -0.91 levels (8: as 4).
+ */
+export const REFERENCE_GRID_ASPECT = 4;
+/** The grid's largest aspect a parameter set asks for (the `refgrid` parameter). */
+export const gridAspect = (params: Readonly<ParamValues>): number => (params.refgrid === 'square' ? 1 : REFERENCE_GRID_ASPECT);
+/** The grid aspects lab.reference() accepts. */
+const GRID_ASPECTS = [1, 2, 4, 8];
 
 /** Rows of one reference strip for an image `height` rows high at N x N rays per pixel. */
 // an even number, and strips start on even rows (passStrips): a GPU runs a 2x2 quad's pixels together,
@@ -88,9 +102,12 @@ export const refineLevels = (params: Readonly<ParamValues>): number =>
 /** N of the noise estimate's coarser reference. */
 export const halfN = (n: number): number => Math.max(1, Math.round(n / 2));
 
-/** Uniforms of a reference draw at N x N rays; `masked`: a refinement pass, only the pixels of its mask. */
-export function referenceUniforms(mode: ReferenceMode, n: number, masked = false): Record<string, number | boolean> {
-  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: masked };
+/**
+ * Uniforms of a reference draw at N x N rays; `masked`: a refinement pass, only the pixels of its
+ * mask; `aspect`: the grid's largest aspect (brute force's grid is always N x N).
+ */
+export function referenceUniforms(mode: ReferenceMode, n: number, masked = false, aspect = REFERENCE_GRID_ASPECT): Record<string, number | boolean> {
+  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: masked, u_refAspect: mode === 'brute' ? 1 : aspect };
 }
 
 /** The parameters a reference draws with: the shaded image, and for `reference` the best sampler. */
@@ -206,6 +223,8 @@ interface Pass {
   mask?: PixelMask;
   /** The progress bar's owner token for this reference. */
   bar: object;
+  /** The grid's largest aspect (REFERENCE_GRID_ASPECT by default). */
+  aspect: number;
 }
 
 /** Pixels of an image to draw again: 1 byte each (0 or 255, bottom-up rows), and how many per row. */
@@ -275,7 +294,7 @@ export function passStrips(width: number, height: number, n: number, y0: number,
 async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner: object): Promise<Drawn> {
   const built = compileReference(host, run.tech, run.params.view);
   if (!built.info) throw new Error(`the reference of ${run.tech.slug} does not compile`);
-  const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n, pass.mask !== undefined) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
+  const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n, pass.mask !== undefined, pass.aspect) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
   if (!call) throw new Error('nothing to draw');
   const target = new RenderTarget(host.gl, { float: true });
   let mask: MaskTexture | undefined;
@@ -340,6 +359,8 @@ export interface ReferenceOptions {
   time: number;
   /** Refinement levels (0 = none); N/2 is drawn for them also without `noise`. */
   refine: number;
+  /** The grid's largest aspect (1 = N x N everywhere); REFERENCE_GRID_ASPECT by default. */
+  aspect?: number;
 }
 
 /** Uniform overrides that hold Shadertoy's clock at `time`: every draw of one measurement sees the same instant. */
@@ -360,6 +381,7 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
   const h = halfN(n);
   const owner = opts.pinOwner ?? {};
   const bar = {};
+  const aspect = opts.aspect ?? REFERENCE_GRID_ASPECT;
   // a crop is drawn over whole 2x2 quads of the image (quad-align.ts) and what lies beside it is
   // cleared again at the end: its pixels are refined as in the whole image
   const crop = opts.crop && cropOfRect(evenRect(size, rectOfCrop(opts.crop)));
@@ -370,14 +392,14 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
     // with time running the page's clock moves on between strips: both passes render the instant
     // the reference started at, or N/2 against N would measure the sun's motion, not the noise
     const at = frozenAt(opts.time);
-    const full = await render(host, run, { mode, n, base: 0, crop, at, bar }, owner);
+    const full = await render(host, run, { mode, n, base: 0, crop, at, bar, aspect }, owner);
     const only = (d: Drawn): Drawn => {
       if (opts.crop && crop) for (const px of [d.data, d.levels]) keepCrop(px, width, opts.crop, crop);
       return d;
     };
     if (!withHalf) return { width, height, mode, n, ...only(full) };
-    const half = await render(host, run, { mode, n: h, base: first, crop, at, bar }, owner);
-    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, base: strips }, full, half);
+    const half = await render(host, run, { mode, n: h, base: first, crop, at, bar, aspect }, owner);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, base: strips, aspect }, full, half);
     const { data, levels: exact, float } = only(full);
     if (!withNoise) return { width, height, mode, n, data, levels: exact, float };
     const coarser = only(half);
@@ -444,7 +466,7 @@ async function refine(
   run: ProgramRun,
   size: { width: number; height: number },
   // counted: where the refined pixels are counted (the crop asked for; its grown border is cleared)
-  o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number },
+  o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number; aspect: number },
   data: Drawn,
   coarser: Drawn,
 ): Promise<Refinement[]> {
@@ -458,7 +480,7 @@ async function refine(
     const n = o.n * 2 ** level;
     const strips = passStrips(width, height, n, 0, height, mask).length;
     extendProgress(strips, refiningLabel(mask.count, n), o.bar);
-    const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar }, o.owner);
+    const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar, aspect: o.aspect }, o.owner);
     base += strips;
     applyRefinement(mask, data.data, coarser.data, fine.data);
     applyRefinement(mask, data.levels, coarser.levels, fine.levels);
@@ -475,13 +497,18 @@ export const refiningLabel = (pixels: number, n: number): string => `refining ${
 const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>, p: number): number =>
   Math.max(Math.abs((a[4 * p] ?? 0) - (b[4 * p] ?? 0)), Math.abs((a[4 * p + 1] ?? 0) - (b[4 * p + 1] ?? 0)), Math.abs((a[4 * p + 2] ?? 0) - (b[4 * p + 2] ?? 0)));
 
-/** What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise estimate, a crop, refinement levels (default `refine`). */
+/**
+ * What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise
+ * estimate, a crop, refinement levels (default `refine`), the grid's largest aspect (default
+ * the page's `refgrid`: REFERENCE_GRID_ASPECT, or 1 = N x N everywhere).
+ */
 export interface ReferenceRequest {
   samples?: number;
   refine?: number;
   quality?: ReferenceMode;
   noise?: boolean;
   crop?: Crop;
+  aspect?: number;
 }
 
 /** A request checked against the canvas size: bad input throws a message that says what is allowed. */
@@ -502,5 +529,7 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
   const refine = r.refine === undefined ? refineLevels({ ...params, quality: mode }) : Number(r.refine);
   if (!Number.isInteger(refine) || refine < 0 || refine > 3) throw new Error('lab.reference: refine must be 0..3 (levels)');
   if (mode === 'brute' && refine > 0 && r.refine !== undefined) throw new Error('lab.reference: brute force is never refined (refine: 0)');
-  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine };
+  const aspect = r.aspect ?? gridAspect(params);
+  if (!GRID_ASPECTS.includes(aspect)) throw new Error(`lab.reference: aspect must be one of ${GRID_ASPECTS.join(', ')} (the grid's largest aspect; 1 = N x N)`);
+  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine, aspect };
 }

@@ -3,7 +3,7 @@
 // image and u_tileOffset at the rectangle's corner, so each pixel sees the fragCoord, camera and
 // aspect it has in the untiled image. Time can be given per frame (offline recording).
 import type { App } from '../app/app';
-import { applyRefinement, halfN, passStrips, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
+import { applyRefinement, gridAspect, halfN, passStrips, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
 import { type Rect, cutRect, evenRect } from '../app/quad-align';
 import type { Size } from '../app/url-state';
 import type { DrawCall } from '../gl/draw';
@@ -66,7 +66,7 @@ export class RegionRenderer {
       const run = c.runReference(app.tech);
       const n = Math.max(1, Math.round(Number(app.params.samples ?? 8)));
       const at = (k: number, masked = false): DrawCall =>
-        sized(run ? app.drawCall({ ...ov, ...referenceUniforms(mode, k, masked) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov));
+        sized(run ? app.drawCall({ ...ov, ...referenceUniforms(mode, k, masked, gridAspect(app.params)) }, { ...run, params: referenceParams(mode, app.params) }) : app.drawCall(ov));
       const full = (this.refFull ??= new RenderTarget(gl, { float: true }));
       full.ensure(r.width, r.height);
       app.drawer.draw(at(n), full.framebuffer);

@@ -53,7 +53,8 @@ export function paramDeclarations(params: readonly Param[]): string[] {
 export function appDeclarations(): string[] {
   return [
     'uniform int u_probe; // 0 = normal image, 1 = exact fetch-count read-out for lab.fetches()',
-    'uniform float u_footprint; // scales every fetch\'s gradients: 1 = normal, 1/N = reference (each of N x N rays its sub-pixel footprint), 0 = brute force (finest level)',
+    'uniform float u_footprint; // 1 = normal, 1/N = reference (each of N x N rays its sub-pixel footprint), 0 = brute force (finest level)',
+    'vec2 g_footprint = vec2(1.0); // what scales every fetch\'s gradients along screen x and y: 1 normally; a reference ray\'s share of the pixel (MAIN_REFERENCE sets it)',
     `#define HEAT_MAX ${HEAT_MAX.toFixed(1)}`,
     `const vec3 HEAT_STOPS[${HEAT_STOPS.length}] = vec3[${HEAT_STOPS.length}](${HEAT_STOPS.map(vec3).join(', ')});`,
   ];
@@ -77,13 +78,20 @@ export const viewNeedsInstrument = (view: unknown): boolean => INSTRUMENTED_VIEW
 export const REFERENCE_DEFINE = '#define LAB_REFERENCE 1';
 
 /**
+ * The reference's pilot read-out: the scene's footprint (shaders/lib/scene/footprint.glsl) records
+ * how much longer a pixel's step along screen x is than along y on the surface, |dp/dx| / |dp/dy|;
+ * 0 where no footprint was taken (the sky, a shader without the scene library).
+ */
+export const REFERENCE_GLOBALS = 'float g_refAniso = 0.0;';
+
+/**
  * `plain`: Shadertoy's header alone, for imported shaders that must see exactly what the site gives.
  * `instrument`: the debug read-outs compiled in (INSTRUMENT_DEFINE). `reference`: the ground-truth
  * variant (REFERENCE_DEFINE); it is instrumented only when its view reads the instrumentation, like
  * any other program.
  */
 export function buildPrelude(params: readonly Param[], plain = false, instrument = false, reference = false): string {
-  const app = plain ? [] : [...appDeclarations(), ...(instrument ? [INSTRUMENT_DEFINE] : []), ...(reference ? [REFERENCE_DEFINE] : [])];
+  const app = plain ? [] : [...appDeclarations(), ...(instrument ? [INSTRUMENT_DEFINE] : []), ...(reference ? [REFERENCE_DEFINE, REFERENCE_GLOBALS] : [])];
   return [SHADERTOY_HEADER, ...app, ...paramDeclarations(params), ''].join('\n');
 }
 
@@ -106,11 +114,17 @@ void main() {
 `;
 
 /**
- * main() of the ground-truth reference: the average of N x N stratified sub-pixel rays (u_refN),
- * each a full mainImage call. The app sets u_footprint = 1/N: each ray filters the texture over its
- * own 1/N x 1/N share of the pixel (the pixel's derivatives / N, anisotropic sampler), so the N x N
- * shares tile the pixel's footprint; or 0 (quality=brute): every fetch at the finest level, which
- * converges only as fast as N x N point samples of a minified texture do.
+ * main() of the ground-truth reference: the average of about N x N stratified sub-pixel rays
+ * (u_refN), each a full mainImage call. The app sets u_footprint = 1/N: each ray filters the texture
+ * over its own share of the pixel (the pixel's derivatives divided by the grid, anisotropic
+ * sampler), so the shares tile the pixel's footprint; or 0 (quality=brute): every fetch at the
+ * finest level, which converges only as fast as N x N point samples of a minified texture do.
+ * The grid (reference only, lab techniques): N*a columns by N/a rows, a a power of two up to
+ * u_refAspect either way, chosen per 2x2 quad from one pilot ray through the quad's centre so
+ * that a share is about as long as it is wide on the surface (a = sqrt(|dp/dx| / |dp/dy|)). At the
+ * horizon a pixel's footprint is tens of times longer than wide: an N x N share is as thin, beyond
+ * the sampler's 16x anisotropy (which then blurs across it) and costs 16 taps a fetch; the grid
+ * that cuts it along its length makes it filter right and cheaper, for the same rays.
  */
 export const MAIN_REFERENCE = `
 ${TILE_OFFSET}
@@ -118,7 +132,17 @@ uniform int u_refN;
 uniform bool u_refMasked; // a refinement pass: only the pixels set in u_refMask are drawn again
 uniform bool u_refLinear; // reflight=linear: the rays' mean in linear light (decoded with pow 2.2, encoded again)
 uniform sampler2D u_refMask;
+uniform int u_refAspect; // the grid's largest aspect, a power of two (1 = always N x N)
 out vec4 shadertoy_out_color;
+#ifdef LAB_REFERENCE
+// log2 of the grid's aspect a (columns N*a, rows N/a) for a pilot's |dp/dx| / |dp/dy| = r:
+// a = sqrt(r) to the nearest power of two, within u_refAspect and N either way; 0 without a footprint
+int refGridAspect(float r, int n) {
+    if (!(r > 0.0) || u_refAspect <= 1) return 0;
+    int k = int(floor(log2(float(min(u_refAspect, n))) + 0.5));
+    return clamp(int(floor(0.5 * log2(r) + 0.5)), -k, k);
+}
+#endif
 void main() {
     // a refinement pass draws only the masked pixels: a 2x2 quad with none runs no ray (the loop
     // bound, not only the discard: a SIMD GPU, or SwiftShader, runs straight code for a group of
@@ -133,15 +157,29 @@ void main() {
                   + texelFetch(u_refMask, q + ivec2(0, 1), 0).r + texelFetch(u_refMask, q + ivec2(1, 1), 0).r;
         if (any < 0.5) rays = 0;
     }
+    ivec2 grid = ivec2(u_refN);
+#ifdef LAB_REFERENCE
+    g_footprint = vec2(u_footprint);
+    if (u_footprint > 0.0 && u_refAspect > 1 && rays > 0) {
+        // the pilot: the same for the quad's four pixels, so they run the same grid (derivatives)
+        vec4 pilot = vec4(0.0, 0.0, 0.0, 1.0);
+        g_refAniso = 0.0;
+        mainImage(pilot, floor((gl_FragCoord.xy + u_tileOffset) * 0.5) * 2.0 + 1.0);
+        float a = exp2(float(refGridAspect(g_refAniso, u_refN)));
+        grid = max(ivec2(1), ivec2(floor(float(u_refN) * vec2(a, 1.0 / a) + 0.5)));
+        g_footprint = 1.0 / vec2(grid);
+    }
+#endif
+    ivec2 loop = rays > 0 ? grid : ivec2(0);
     vec3 acc = vec3(0.0);
-    for (int j = 0; j < rays; j++)
-    for (int i = 0; i < rays; i++) {
+    for (int j = 0; j < loop.y; j++)
+    for (int i = 0; i < loop.x; i++) {
         vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
-        mainImage(color, gl_FragCoord.xy + u_tileOffset + (vec2(i, j) + 0.5) / float(u_refN) - 0.5);
+        mainImage(color, gl_FragCoord.xy + u_tileOffset + (vec2(i, j) + 0.5) / vec2(grid) - 0.5);
         acc += u_refLinear ? pow(clamp(color.rgb, 0.0, 1.0), vec3(2.2)) : color.rgb;
     }
     if (skip) discard;
-    vec3 mean = acc / float(u_refN * u_refN);
+    vec3 mean = acc / float(grid.x * grid.y);
     shadertoy_out_color = vec4(u_refLinear ? pow(mean, vec3(1.0 / 2.2)) : mean, 1.0);
 }
 `;

@@ -31,7 +31,7 @@ vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
 #ifdef LAB_INSTRUMENT
     g_fetches++;
 #endif
-    return fetchEncoded(textureGrad(s, uv, dx * u_footprint, dy * u_footprint));
+    return fetchEncoded(textureGrad(s, uv, dx * g_footprint.x, dy * g_footprint.y));
 }
 
 vec4 fetchTex(sampler2D s, vec2 uv) {
@@ -42,7 +42,7 @@ vec4 fetchTex(sampler2D s, vec2 uv) {
     // In a reference, dFdx(uv) spans one pixel (neighbouring fragments run the same sub-pixel ray),
     // so scaling it gives the sub-ray's share, as for fetchGrad.
     if (u_footprint == 1.0) return fetchEncoded(texture(s, uv));
-    return fetchEncoded(textureGrad(s, uv, dFdx(uv) * u_footprint, dFdy(uv) * u_footprint));
+    return fetchEncoded(textureGrad(s, uv, dFdx(uv) * g_footprint.x, dFdy(uv) * g_footprint.y));
 }
 
 vec4 fetchMean(sampler2D s) {

@@ -42,14 +42,17 @@ Footprint sceneFootprint(SceneHit h, vec2 fragCoord) {
     Footprint f;
 #ifdef LAB_REFERENCE
     // the ground truth takes the analytic footprint whatever the method under test, for the
-    // sub-pixel ray's own share: neighbour rays u_footprint (1/N) of a pixel away, scaled back to one
-    // pixel for the fetch's own 1/N (a one-pixel step would overstate the share wherever the
-    // footprint grows fast across the pixel, towards the horizon)
-    float step = u_footprint > 0.0 ? u_footprint : 1.0;
-    sceneCamera(fragCoord + vec2(step, 0.0), rox, rdx);
-    sceneCamera(fragCoord + vec2(0.0, step), roy, rdy);
-    f.dpdx = rayTangentFootprint(h.pos, h.nor, rox, rdx) / step;
-    f.dpdy = rayTangentFootprint(h.pos, h.nor, roy, rdy) / step;
+    // sub-pixel ray's own share: neighbour rays g_footprint (its share of the pixel, 1/N of it or
+    // the grid's columns and rows) away, scaled back to one pixel for the fetch's own scaling (a
+    // one-pixel step would overstate the share wherever the footprint grows fast across the pixel,
+    // towards the horizon)
+    vec2 step = mix(vec2(1.0), g_footprint, greaterThan(g_footprint, vec2(0.0)));
+    sceneCamera(fragCoord + vec2(step.x, 0.0), rox, rdx);
+    sceneCamera(fragCoord + vec2(0.0, step.y), roy, rdy);
+    f.dpdx = rayTangentFootprint(h.pos, h.nor, rox, rdx) / step.x;
+    f.dpdy = rayTangentFootprint(h.pos, h.nor, roy, rdy) / step.y;
+    // the pilot's read-out (MAIN_REFERENCE); none for the sky, which has no texture to filter
+    g_refAniso = h.id == ID_SKY ? 0.0 : length(f.dpdx) / max(length(f.dpdy), 1e-20);
     return f;
 #else
     if (u_derivatives == DERIVATIVES_HARDWARE) { f.dpdx = hwx; f.dpdy = hwy; return f; }

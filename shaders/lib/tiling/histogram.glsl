@@ -28,7 +28,7 @@
 #include "../common/globals.glsl"
 
 float tilingHistogramLod(vec2 size, vec2 dx, vec2 dy) {
-    vec2 a = dx * size * u_footprint, b = dy * size * u_footprint;
+    vec2 a = dx * size * g_footprint.x, b = dy * size * g_footprint.y;
     float ma = max(dot(a, a), dot(b, b)), mi = min(dot(a, a), dot(b, b));
     return 0.5 * log2(max(max(mi, ma / 64.0), 1e-12)); // 64 = 8^2: the anisotropy limit, squared
 }
