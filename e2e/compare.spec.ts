@@ -248,7 +248,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });
   expect(r.two?.[1]?.n).toBe(16);
   expect(r.two?.[1]?.pixels ?? Infinity).toBeLessThan(r.masked); // only where N and 2N still disagree
-  // each level lowers the estimate: measured here 35.3, 42.3, 47.3 dB (160x90, N = 4; 9872 then 5672 pixels of 14400 refined, on unrounded levels)
+  // each level lowers the estimate: measured here 36.1, 39.6, 46.1 dB (160x90, N = 4, the adaptive grid; 9860 then 5852 pixels of 14400 refined, on unrounded levels; N x N: 35.3, 42.3, 47.3)
   const floors = r.pairs.map(([a = [], b = []]) => psnrOf(Float32Array.from(a), Float32Array.from(b)));
   const [f0 = 0, f1 = 0, f2 = 0] = floors;
   console.log(`refinement, tiling-hex 160x90, N = 4: floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB at 0, 1, 2 levels; ${JSON.stringify(r.two)} refined of ${r.px} (${r.own} over the threshold)`);

@@ -130,7 +130,7 @@ export const quality: ChoiceParam = {
   options: ['normal', 'reference', 'brute'],
   default: 'normal',
   uniform: false,
-  help: 'reference: the average of N x N sub-pixel rays per pixel, each filtering its own 1/N share of the pixel; brute: the same rays with every fetch at the finest mip level (slow; both render in strips; view=noise shows the reference\'s own error, N/2 against N)',
+  help: 'reference: the average of N x N sub-pixel rays per pixel, each filtering its own share of the pixel (refgrid); brute: the same rays with every fetch at the finest mip level (slow; both render in strips; view=noise shows the reference\'s own error, N/2 against N)',
 };
 
 export const samples: FloatParam = {

@@ -2,10 +2,13 @@
 // frames so the page stays live, and its own noise estimate (the same reference at N/2 against N).
 //
 // Two modes (parameter `quality`):
-//   reference  each ray filters the texture over its own 1/N x 1/N share of the pixel
-//              (u_footprint = 1/N scales the pixel's derivatives; mipmapped sampler at the highest
-//              anisotropy), so the shares tile the pixel's footprint and N only has to resolve the
-//              geometry (edges) and the filter's shape, not hundreds of texels per pixel;
+//   reference  each ray filters the texture over its own share of the pixel (u_footprint = 1/N;
+//              the shader scales the pixel's derivatives by its grid's columns and rows;
+//              mipmapped sampler at the highest anisotropy), so the shares tile the pixel's
+//              footprint and N only has to resolve the geometry (edges) and the filter's shape, not
+//              hundreds of texels per pixel. The grid (`refgrid`, REFERENCE_GRID_ASPECT) is N*a by
+//              N/a rays, a chosen per 2x2 quad so that a share is about as long as wide on the
+//              surface (MAIN_REFERENCE in shaders/prelude.ts);
 //   brute      every fetch at the finest mip level (u_footprint = 0): a plain average of N x N
 //              point-like samples, unbiased but slow to converge at the horizon. Kept to validate
 //              the first against on a crop.

@@ -7,7 +7,7 @@ import { repetitionSection } from './markdown-repetition';
 import { type ReportData, VIEWS } from './types';
 // @ts-expect-error: plain ES module shared with the GPU report script, no type declarations
 import { END, START } from '../../scripts/gpu/gpu-section.mjs';
-import { REFINE_THRESHOLD } from '../app/reference';
+import { REFERENCE_GRID_ASPECT, REFINE_THRESHOLD } from '../app/reference';
 
 function header(d: ReportData): string[] {
   const o = d.options;
@@ -49,9 +49,12 @@ function method(d: ReportData): string[] {
     '- **Fetches** are exact: every texture read goes through one GLSL wrapper that counts it; a read-out pass returns the count per pixel, ' +
       'averaged over textured (non-sky) pixels.',
     `- **Reference** (ground truth): for each technique its own mapping, blend and shading, averaged over ${d.options.n}×${d.options.n} stratified ` +
-      `sub-pixel rays per pixel (box filter), where each ray filters the texture over its own 1/${d.options.n} × 1/${d.options.n} share of the ` +
-      'pixel (`textureGrad` with the analytic footprint divided by N, trilinear, the highest anisotropy): the shares tile the pixel, so N only ' +
-      'has to resolve edges and the filter\'s shape, not the hundreds of texels a horizon pixel covers. Deliberately imperfect paths take their ' +
+      `sub-pixel rays per pixel (box filter), where each ray filters the texture over its own share of the pixel (\`textureGrad\` with the ` +
+      'analytic footprint divided by the grid, trilinear, the highest anisotropy): the shares tile the pixel, so N only has to resolve edges and ' +
+      'the filter\'s shape, not the hundreds of texels a horizon pixel covers. The grid follows the footprint (`refgrid=adaptive`): ' +
+      `N·a columns by N/a rows (${d.options.n}×${d.options.n} where the pixel's footprint is about square), a a power of two from 1/${REFERENCE_GRID_ASPECT} to ${REFERENCE_GRID_ASPECT} ` +
+      'chosen per 2×2 quad from one pilot ray through its centre, so that a share is about as long as wide on the surface: at the horizon an ' +
+      'N×N share is tens of times longer than wide, past the sampler\'s 16× anisotropy, which then blurs it. Deliberately imperfect paths take their ' +
       'correct form there (`texture()` lookups and hardware or quad footprints become the analytic `textureGrad`), so variants of one technique ' +
       'share one reference. ' +
       (c.float
