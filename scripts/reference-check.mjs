@@ -71,7 +71,7 @@ try {
     }
     console.log(`  ${'all'.padEnd(18)} brute ${brute.toFixed(1).padStart(6)}  refined ${refined.toFixed(1).padStart(6)}  (${(refined / brute).toFixed(2)}x)`);
   }
-  if (!timing && truthN === undefined) console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`}${light === undefined ? '' : `, reflight=${light}`}${Object.keys(set).length ? `, ${JSON.stringify(set)}` : ''} (PSNR dB)`);
+  if (slugs.length > 0) console.log(`reference self-agreement, ${width}x${height}, orbit view, N=${n / 2} vs N=${n}${refine === undefined ? '' : `, refine=${refine}`}${light === undefined ? '' : `, reflight=${light}`}${Object.keys(set).length ? `, ${JSON.stringify(set)}` : ''} (PSNR dB)`);
   for (const s of slugs) {
     const [r] = await page.evaluate(([s, n, extra]) => window.__ref.selfAgreement(window.lab, [s], n, extra), [s, n, extra]);
     console.log(`  ${r.technique.padEnd(18)} whole ${r.whole.toFixed(2)}  away from silhouettes ${r.interior.toFixed(2)}  (${r.seconds.toFixed(1)} s; refined ${r.refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ') || 'none'})`);
