@@ -375,6 +375,24 @@ test('refgrid=adaptive: where a pixel\'s footprint is long the rays follow it, n
   expect(consoleErrors).toEqual([]);
 });
 
+test('quality=reference with view=fetches: each ray counts its own fetches, so the reference shows the heat of the plain view where every pixel runs the same count', async ({ page, consoleErrors }) => {
+  // triplanar: 3 fetches in every pixel (section 1 of the report), so every ray's heat is the plain
+  // pixel's and the mean of N x N of them too, but at the silhouettes (rays on two sides); a count
+  // summed over the rays would read N x N times 3, the top of the heatmap
+  const [w, h] = [160, 90];
+  await openLab(page, `technique=triplanar&t=2&view=fetches&size=${w}x${h}`);
+  const plain = await captureCanvas(page);
+  const r = await page.evaluate(async () => {
+    const lab = window.lab;
+    if (!lab) throw new Error('no lab');
+    return Array.from((await lab.reference({ samples: 2, refine: 0, noise: false })).data);
+  });
+  let equal = 0;
+  for (let p = 0; p < w * h; p++) if ([0, 1, 2].every((c) => Math.abs((r[4 * p + c] ?? 0) - (plain[4 * p + c] ?? 0)) <= 2)) equal++;
+  expect(equal, `pixels of the reference's fetch view within 2 levels of the plain one, of ${w * h}`).toBeGreaterThan(0.9 * w * h);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('lab.measure: fetches, GPU time by timer query growing with a heavier shader, error vs reference, A vs B', async ({ page, consoleErrors }) => {
   test.setTimeout(240_000);
   // objects=dominant: one evaluation per pixel, each method's own fetch count on the objects too

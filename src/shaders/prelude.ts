@@ -134,6 +134,13 @@ uniform bool u_refLinear; // reflight=linear: the rays' mean in linear light (de
 uniform sampler2D u_refMask;
 uniform int u_refAspect; // the grid's largest aspect, a power of two (1 = always N x N)
 out vec4 shadertoy_out_color;
+// every ray counts its own fetches (common/globals.glsl): the debug views show one ray's count, and
+// the reference of view=fetches the mean heat of its rays, not a count summed over them
+#ifdef COMMON_GLOBALS
+#define REF_RAY_START() g_fetches = 0; g_tableFetches = 0
+#else
+#define REF_RAY_START()
+#endif
 #ifdef LAB_REFERENCE
 // log2 of the grid's aspect a (columns N*a, rows N/a) for a pilot's |dp/dx| / |dp/dy| = r:
 // a = sqrt(r) to the nearest power of two, within u_refAspect and N either way; 0 without a footprint
@@ -164,6 +171,7 @@ void main() {
         // the pilot: the same for the quad's four pixels, so they run the same grid (derivatives)
         vec4 pilot = vec4(0.0, 0.0, 0.0, 1.0);
         g_refAniso = 0.0;
+        REF_RAY_START();
         mainImage(pilot, floor((gl_FragCoord.xy + u_tileOffset) * 0.5) * 2.0 + 1.0);
         float a = exp2(float(refGridAspect(g_refAniso, u_refN)));
         grid = max(ivec2(1), ivec2(floor(float(u_refN) * vec2(a, 1.0 / a) + 0.5)));
@@ -175,6 +183,7 @@ void main() {
     for (int j = 0; j < loop.y; j++)
     for (int i = 0; i < loop.x; i++) {
         vec4 color = vec4(0.0, 0.0, 0.0, 1.0);
+        REF_RAY_START();
         mainImage(color, gl_FragCoord.xy + u_tileOffset + (vec2(i, j) + 0.5) / vec2(grid) - 0.5);
         acc += u_refLinear ? pow(clamp(color.rgb, 0.0, 1.0), vec3(2.2)) : color.rgb;
     }
