@@ -248,7 +248,7 @@ describe('Compositor', () => {
     expect(pins.get('compositor')).toEqual([info('triplanar:ref')]);
     const strips = drawn.filter((d) => d.program === 'triplanar:ref');
     expect(strips).toHaveLength(frames);
-    // each of the N x N rays filters its 1/N share of the pixel
+    // u_footprint = 1/N: the reference mode (MAIN_REFERENCE lays its grid of about N x N rays out from it)
     expect(strips.every((s) => s.target === 'target0' && s.uniforms.u_footprint === 1 / n && s.uniforms.u_refN === n)).toBe(true);
     expect(strips.map((s) => s.uniforms.iTime)).toEqual(Array<number>(frames).fill(1));
     const top = h - (frames - 1) * rows; // strips from multiples of their (even) height: the top one is short

@@ -15,7 +15,7 @@ import type { SourceError } from '../shaders/includes';
 import { type Technique, findTechnique } from '../techniques';
 import type { DrawCallFor, ProgramRun } from './program-run';
 import type { Programs } from './programs';
-import { type ReferenceImage, frozenAt, referenceImage, refineLevels } from './reference';
+import { type ReferenceImage, frozenAt, gridAspect, referenceImage, refineLevels } from './reference';
 
 /** Renders a run offscreen and reads it back (bottom-up rows); undefined when there is nothing to draw. */
 export type RenderOffscreen = (overrides: Record<string, unknown>, run?: ProgramRun) => Uint8Array | undefined;
@@ -203,7 +203,7 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
         vsOneFetch: oneFetch ? gpu.medianMs / Math.max(oneFetch.medianMs, 1e-6) : undefined,
       };
       if (opts.reference !== false) {
-        const ref = await referenceImage(host, r, { width, height }, { n, pinOwner: owner, time: scene.time, refine: refineLevels(scene.params) });
+        const ref = await referenceImage(host, r, { width, height }, { n, pinOwner: owner, time: scene.time, refine: refineLevels(scene.params), aspect: gridAspect(scene.params) });
         const img = images[i] ?? new Uint8Array(0);
         // against the unrounded levels: the reference's own, not its 8-bit copy's rounding
         const [exact, half] = [ref.levels, ref.noise?.levels];

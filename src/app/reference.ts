@@ -362,8 +362,8 @@ export interface ReferenceOptions {
   time: number;
   /** Refinement levels (0 = none); N/2 is drawn for them also without `noise`. */
   refine: number;
-  /** The grid's largest aspect (1 = N x N everywhere); REFERENCE_GRID_ASPECT by default. */
-  aspect?: number;
+  /** The grid's largest aspect (1 = N x N everywhere): gridAspect() of the page's parameters, as the page's view and capture draw. */
+  aspect: number;
 }
 
 /** Uniform overrides that hold Shadertoy's clock at `time`: every draw of one measurement sees the same instant. */
@@ -384,7 +384,7 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
   const h = halfN(n);
   const owner = opts.pinOwner ?? {};
   const bar = {};
-  const aspect = opts.aspect ?? REFERENCE_GRID_ASPECT;
+  const aspect = opts.aspect;
   // a crop is drawn over whole 2x2 quads of the image (quad-align.ts) and what lies beside it is
   // cleared again at the end: its pixels are refined as in the whole image
   const crop = opts.crop && cropOfRect(evenRect(size, rectOfCrop(opts.crop)));

@@ -34,7 +34,7 @@ export function costTable(d: ReportData): string[] {
     '',
     '![triplanar, orbit view](report/triplanar-orbit.png) ![its reference](report/reference-triplanar.png)',
     '',
-    `*Left: triplanar (k = 8). Right: its reference (${d.options.n}×${d.options.n} rays, each filtering its 1/${d.options.n} share of the pixel).*`,
+    `*Left: triplanar (k = 8). Right: its reference (${d.options.n}×${d.options.n} rays on the adaptive grid, each filtering its own share of the pixel).*`,
     '',
   ];
 }

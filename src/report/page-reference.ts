@@ -125,7 +125,7 @@ export interface TruthError {
 
 /**
  * How far the reference at N is from a converged one of the same mode (truthN x truthN rays, each
- * filtering its 1/truthN share, on a crop), against what its floor says: where the floor is
+ * filtering its own share of the pixel, on a crop), against what its floor says: where the floor is
  * conservative, vsTruth >= floor (orbit view; `params` on top).
  */
 export async function truthError(lab: Lab, technique: string, crop: Crop, n: number, truthN: number, params: Record<string, unknown> = {}): Promise<TruthError> {

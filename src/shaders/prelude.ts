@@ -53,7 +53,7 @@ export function paramDeclarations(params: readonly Param[]): string[] {
 export function appDeclarations(): string[] {
   return [
     'uniform int u_probe; // 0 = normal image, 1 = exact fetch-count read-out for lab.fetches()',
-    'uniform float u_footprint; // 1 = normal, 1/N = reference (each of N x N rays its sub-pixel footprint), 0 = brute force (finest level)',
+    'uniform float u_footprint; // the mode: 1 = normal, 1/N = reference (MAIN_REFERENCE lays out its grid from it), 0 = brute force (finest level)',
     'vec2 g_footprint = vec2(1.0); // what scales every fetch\'s gradients along screen x and y: 1 normally; a reference ray\'s share of the pixel (MAIN_REFERENCE sets it)',
     `#define HEAT_MAX ${HEAT_MAX.toFixed(1)}`,
     `const vec3 HEAT_STOPS[${HEAT_STOPS.length}] = vec3[${HEAT_STOPS.length}](${HEAT_STOPS.map(vec3).join(', ')});`,
@@ -146,8 +146,16 @@ out vec4 shadertoy_out_color;
 // a = sqrt(r) to the nearest power of two, within u_refAspect and N either way; 0 without a footprint
 int refGridAspect(float r, int n) {
     if (!(r > 0.0) || u_refAspect <= 1) return 0;
-    int k = int(floor(log2(float(min(u_refAspect, n))) + 0.5));
+    int k = int(floor(log2(float(min(u_refAspect, n))) + 1e-3)); // a <= N: at least one row or column
     return clamp(int(floor(0.5 * log2(r) + 0.5)), -k, k);
+}
+// the grid of about N x N rays for aspect 2^k: the short side N / |a| rounded, the long side what
+// keeps N x N (for N a power of two exactly N*a by N/a)
+ivec2 refGrid(int n, int k) {
+    float a = exp2(float(abs(k))), nn = float(n * n);
+    int s = max(1, int(floor(float(n) / a + 0.5)));
+    int l = max(1, int(floor(nn / float(s) + 0.5)));
+    return k >= 0 ? ivec2(l, s) : ivec2(s, l);
 }
 #endif
 void main() {
@@ -168,13 +176,14 @@ void main() {
 #ifdef LAB_REFERENCE
     g_footprint = vec2(u_footprint);
     if (u_footprint > 0.0 && u_refAspect > 1 && rays > 0) {
-        // the pilot: the same for the quad's four pixels, so they run the same grid (derivatives)
+        // the pilot: the same for the quad's four pixels, so they run the same grid (derivatives).
+        // The quad is the image's (u_tileOffset added): the GPU's only while every tile and crop
+        // starts on an even pixel, as the app draws them (evenRect in src/app/quad-align.ts)
         vec4 pilot = vec4(0.0, 0.0, 0.0, 1.0);
         g_refAniso = 0.0;
         REF_RAY_START();
         mainImage(pilot, floor((gl_FragCoord.xy + u_tileOffset) * 0.5) * 2.0 + 1.0);
-        float a = exp2(float(refGridAspect(g_refAniso, u_refN)));
-        grid = max(ivec2(1), ivec2(floor(float(u_refN) * vec2(a, 1.0 / a) + 0.5)));
+        grid = refGrid(u_refN, refGridAspect(g_refAniso, u_refN));
         g_footprint = 1.0 / vec2(grid);
     }
 #endif

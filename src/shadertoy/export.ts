@@ -63,7 +63,13 @@ export function parameterDefines(tech: Technique, params: ParamValues): string[]
 /** App-only declarations turned into constants: the probe is off on Shadertoy. */
 function appDefines(): string[] {
   return appDeclarations().map((l) =>
-    l.startsWith('uniform int u_probe') ? '#define u_probe 0' : l.startsWith('uniform float u_footprint') ? '#define u_footprint 1.0' : l,
+    l.startsWith('uniform int u_probe')
+      ? '#define u_probe 0'
+      : l.startsWith('uniform float u_footprint')
+        ? '#define u_footprint 1.0'
+        : l.startsWith('vec2 g_footprint')
+          ? '#define g_footprint vec2(1.0)'
+          : l,
   );
 }
 

@@ -7,11 +7,13 @@
 //   vec4 fetchTable(sampler2D t, vec2 uv)                    a lookup-table read (level 0), counted in g_tableFetches
 //   vec4 fetchEncoded(vec4 t)                                what the three colour reads return: t, or in a
 //                                                            reference, a linear-light copy's texel encoded again
-// u_footprint (app uniform) scales the gradients: 1 normally; 1/N in the ground-truth reference,
-// whose N x N sub-pixel rays each filter their own 1/N share of the pixel; 0 in the brute-force
-// reference (quality=brute), where every fetch reads the finest mip level.
+// g_footprint (app global, per screen axis) scales the gradients: 1 normally; in the ground-truth
+// reference one over its grid's columns and rows (MAIN_REFERENCE in src/shaders/prelude.ts), so each
+// of its sub-pixel rays filters its own share of the pixel; 0 in the brute-force reference
+// (quality=brute), where every fetch reads the finest mip level. u_footprint (app uniform) is the mode:
+// 1 in a normal draw, where fetchTex is a plain texture().
 // fetchMean reads the 1x1 level (textureLod clamps the level to the last one), so it is the mean only
-// with a mipmapped sampler (filter=mipmap); u_footprint does not touch it: the mean is the mean.
+// with a mipmapped sampler (filter=mipmap); g_footprint does not touch it: the mean is the mean.
 // Cost: 1 fetch each (fetchTable: 1 table read, which lab.fetches() reports apart as `table`).
 #ifndef SAMPLE_FETCH
 #define SAMPLE_FETCH
