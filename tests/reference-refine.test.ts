@@ -119,7 +119,7 @@ describe('reference refinement', () => {
     expect(checkReferenceRequest({}, { refgrid: 'square' }, 10, 10, 0).aspect).toBe(1);
     expect(checkReferenceRequest({ aspect: 2 }, { refgrid: 'square' }, 10, 10, 0).aspect).toBe(2);
     expect(() => checkReferenceRequest({ aspect: 3 }, {}, 10, 10, 0)).toThrow('aspect must be one of 1, 2, 4, 8');
-    expect(referenceUniforms('reference', 8)).toEqual({ u_footprint: 1 / 8, u_refN: 8, u_refMasked: false, u_refAspect: REFERENCE_GRID_ASPECT });
+    expect(referenceUniforms('reference', 8, false, REFERENCE_GRID_ASPECT)).toEqual({ u_footprint: 1 / 8, u_refN: 8, u_refMasked: false, u_refAspect: REFERENCE_GRID_ASPECT });
     expect(referenceUniforms('reference', 8, true, 1)).toMatchObject({ u_refMasked: true, u_refAspect: 1 });
     expect(referenceUniforms('brute', 8, false, 4)).toEqual({ u_footprint: 0, u_refN: 8, u_refMasked: false, u_refAspect: 1 });
   });

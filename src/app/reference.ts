@@ -109,7 +109,7 @@ export const halfN = (n: number): number => Math.max(1, Math.round(n / 2));
  * Uniforms of a reference draw at N x N rays; `masked`: a refinement pass, only the pixels of its
  * mask; `aspect`: the grid's largest aspect (brute force's grid is always N x N).
  */
-export function referenceUniforms(mode: ReferenceMode, n: number, masked = false, aspect = REFERENCE_GRID_ASPECT): Record<string, number | boolean> {
+export function referenceUniforms(mode: ReferenceMode, n: number, masked: boolean, aspect: number): Record<string, number | boolean> {
   return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: masked, u_refAspect: mode === 'brute' ? 1 : aspect };
 }
 
@@ -226,7 +226,7 @@ interface Pass {
   mask?: PixelMask;
   /** The progress bar's owner token for this reference. */
   bar: object;
-  /** The grid's largest aspect (REFERENCE_GRID_ASPECT by default). */
+  /** The grid's largest aspect (ReferenceOptions.aspect). */
   aspect: number;
 }
 
