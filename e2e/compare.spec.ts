@@ -3,7 +3,7 @@
 // and bad input (unknown compare slug, N out of range, measuring over a compile error).
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { REFINE_THRESHOLD } from '../src/app/reference';
+import { REFINE_THRESHOLD, refineThreshold } from '../src/app/reference';
 import { psnr as psnrOf } from '../src/metrics/image-metrics';
 import { findTechnique } from '../src/techniques';
 import { SMALL, captureCanvas, expect, expectRendered, openLab, test } from './fixtures';
@@ -173,21 +173,23 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   test.setTimeout(300_000);
   const [w, h] = [160, 90];
   await openLab(page, `technique=tiling-hex&t=2&samples=4&size=${w}x${h}`);
-  const r = await page.evaluate(async ([threshold, w]) => {
+  const r = await page.evaluate(async ([threshold, threshold2, w]) => {
     const lab = window.lab;
     if (!lab) throw new Error('no lab');
     const plain = await lab.reference({ refine: 0 });
     const one = await lab.reference({ refine: 1 });
     const fine = await lab.reference({ samples: 8, refine: 0, noise: false });
     const two = await lab.reference({ refine: 2 });
-    const quiet = await lab.reference({ noise: false }); // the page's default, refine 2: refined all the same
+    const three = await lab.reference({ refine: 3 });
+    const quiet = await lab.reference({ noise: false }); // the page's default, refine 3: refined all the same
     // a crop from odd coordinates: drawn over whole quads, so refined as the whole image is; black beside it
     const [cx, cy, cw, ch] = [3, 5, 51, 41];
     const cropped = await lab.reference({ crop: [cx, cy, cw, ch] });
     const none = new Float32Array(0);
     const half = plain.noise?.levels ?? none;
     // the rule: a 2x2 quad (from even x, y) is drawn again where N/2 and N differ by
-    // REFINE_THRESHOLD levels or more in a channel at one of its pixels, in unrounded levels
+    // REFINE_THRESHOLD levels or more in a channel at one of its pixels, in unrounded levels; at the
+    // next level, among the pixels the first drew, where N and 2N differ by twice that
     const diff = (a: ArrayLike<number>, b: ArrayLike<number>, p: number) => Math.max(...[0, 1, 2].map((c) => Math.abs((a[4 * p + c] ?? 0) - (b[4 * p + c] ?? 0))));
     const quadOf = (p: number) => {
       const [x, y] = [(p % w) & ~1, Math.floor(p / w) & ~1];
@@ -216,20 +218,29 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
       if (diff(one.levels, ref, p) !== 0 || diff(one.noise?.levels ?? none, coarser, p) !== 0) wrong++;
       if (diff(one.data, refBytes, p) !== 0 || diff(one.noise?.image ?? none, coarserBytes, p) !== 0) wrong++;
     }
+    const first = (p: number) => quadOf(p).some((q) => diff(half, plain.levels, q) >= threshold);
+    let second = 0; // the second level's pixels by its threshold, from the first level's pair
+    let under = 0; // of them, quads with a pixel over the first level's threshold only (drawn at 1, 1, 4 levels, the rule before)
+    for (let p = 0; p < px; p++) {
+      if (!first(p)) continue;
+      const over = (t: number) => quadOf(p).some((q) => q < px && first(q) && diff(one.noise?.levels ?? none, one.levels, q) >= t);
+      if (over(threshold2)) second++;
+      else if (over(threshold)) under++;
+    }
     let cropWrong = 0;
     let beside = 0;
     let inCrop = 0;
     for (let p = 0; p < px; p++) {
       const [x, y] = [p % w, Math.floor(p / w)];
       if (x >= cx && x < cx + cw && y >= cy && y < cy + ch) {
-        if (diff(cropped.data, two.data, p) !== 0 || diff(cropped.levels, two.levels, p) !== 0) cropWrong++;
+        if (diff(cropped.data, three.data, p) !== 0 || diff(cropped.levels, three.levels, p) !== 0) cropWrong++;
         if (quadOf(p).some((q) => diff(half, plain.levels, q) >= threshold)) inCrop++;
       } else if (diff(cropped.data, new Uint8Array(4 * px), p) !== 0 || diff(cropped.levels, new Float32Array(4 * px), p) !== 0) beside++;
     }
     const pair = (x: { levels: Float32Array; noise?: { levels: Float32Array } }) => [Array.from(x.noise?.levels ?? []), Array.from(x.levels)];
-    const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === two.data[i]);
-    return { float: plain.float, fractional, offByMore, values: plain.levels.length, cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, one: one.noise?.refined, two: two.noise?.refined, pairs: [pair(plain), pair(one), pair(two)], twoData: Array.from(two.data) };
-  }, [REFINE_THRESHOLD, w] as const);
+    const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === three.data[i]);
+    return { float: plain.float, fractional, offByMore, values: plain.levels.length, cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, second, under, one: one.noise?.refined, two: two.noise?.refined, three: three.noise?.refined, pairs: [pair(plain), pair(one), pair(two), pair(three)], threeData: Array.from(three.data) };
+  }, [REFINE_THRESHOLD, refineThreshold(2), w] as const);
   expect(r.float, 'the reference draws to RGBA32F (EXT_color_buffer_float; SwiftShader has it)').toBe(true);
   expect(r.fractional, `values of ${r.values} off a whole level by more than 0.01`).toBeGreaterThan(r.values / 10);
   expect(r.offByMore, 'bytes more than half a level from their levels').toBe(0);
@@ -246,14 +257,19 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   expect(r.quietSame, 'lab.reference({ noise: false }) is the refined image, without its estimate').toBe(true);
   expect(r.one).toEqual([{ n: 8, pixels: r.masked }]);
   expect(r.two?.[0]).toEqual({ n: 8, pixels: r.masked });
-  expect(r.two?.[1]?.n).toBe(16);
-  expect(r.two?.[1]?.pixels ?? Infinity).toBeLessThan(r.masked); // only where N and 2N still disagree
-  // each level lowers the estimate: measured here 36.1, 39.6, 46.1 dB (160x90, N = 4, the adaptive grid; 9860 then 5852 pixels of 14400 refined, on unrounded levels; N x N: 35.3, 42.3, 47.3)
+  expect(r.two?.[1]).toEqual({ n: 16, pixels: r.second }); // only where N and 2N still disagree, by twice the first threshold
+  expect(r.second).toBeLessThan(r.masked);
+  expect(r.under, 'quads the doubled threshold leaves at 2N that the first one would draw again').toBeGreaterThan(0);
+  expect(r.three?.slice(0, 2)).toEqual(r.two);
+  expect(r.three?.[2]?.n).toBe(32);
+  expect(r.three?.[2]?.pixels ?? Infinity).toBeLessThan(r.second);
+  // each level lowers the estimate: measured here 36.1, 39.4, 46.1, 49.6 dB (160x90, N = 4, the adaptive grid, thresholds 1, 2, 4; 10372, 5908 and 368 pixels of 14400 refined, on unrounded levels; session 20, 2 levels at each: 36.1, 39.6, 46.1 with 9860 then 5852; N x N: 35.3, 42.3, 47.3)
   const floors = r.pairs.map(([a = [], b = []]) => psnrOf(Float32Array.from(a), Float32Array.from(b)));
-  const [f0 = 0, f1 = 0, f2 = 0] = floors;
-  console.log(`refinement, tiling-hex 160x90, N = 4: floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB at 0, 1, 2 levels; ${JSON.stringify(r.two)} refined of ${r.px} (${r.own} over the threshold)`);
+  const [f0 = 0, f1 = 0, f2 = 0, f3 = 0] = floors;
+  console.log(`refinement, tiling-hex 160x90, N = 4: floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB at 0, 1, 2, 3 levels; ${JSON.stringify(r.three)} refined of ${r.px} (${r.own} over the threshold; ${r.under} pixels left at 2N by the doubled one)`);
   expect(f1, `floors ${floors.map((f) => f.toFixed(1)).join(', ')} dB`).toBeGreaterThan(f0 + 2);
   expect(f2).toBeGreaterThan(f1 + 2);
+  expect(f3).toBeGreaterThan(f2);
   // the page's reference view refines alike: its bar says so, and it ends on lab.reference's image
   await page.evaluate(() => window.lab?.set({ params: { quality: 'reference' } }));
   const bar = page.locator('#reference-progress');
@@ -261,7 +277,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   await expect(bar).toContainText(/refining \d+ pixels at 8×8 rays/, { timeout: 120_000 });
   await expect(bar).toBeHidden({ timeout: 120_000 });
   const shown = await captureCanvas(page);
-  expect(same(shown, r.twoData), 'page reference vs lab.reference, refine 2').toBe(0);
+  expect(same(shown, r.threeData), 'page reference vs lab.reference, refine 3 (the default)').toBe(0);
   // and a PNG of it, in one draw and in tiles of 64 (each refines its own pixels alike)
   const pngs = await page.evaluate(async (crop) => {
     const lab = window.lab;
@@ -277,7 +293,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     expect([png.width, png.height]).toEqual([c.width, c.height]);
     let differ = 0;
     for (let y = 0; y < c.height; y++)
-      for (let x = 0; x < c.width * 4; x++) if (png.data[y * c.width * 4 + x] !== r.twoData[(h - 1 - (c.y + y)) * w * 4 + c.x * 4 + x]) differ++;
+      for (let x = 0; x < c.width * 4; x++) if (png.data[y * c.width * 4 + x] !== r.threeData[(h - 1 - (c.y + y)) * w * 4 + c.x * 4 + x]) differ++;
     expect(differ, `bytes of the ${['one-draw', 'tiled', 'cropped and tiled'][i]} PNG that differ from lab.reference`).toBe(0);
   }
   expect(consoleErrors).toEqual([]);
@@ -288,8 +304,9 @@ test('reflight=linear: the reference averages and filters in linear light, so at
   const [w, h] = [160, 90];
   await openLab(page, `technique=triplanar&t=2&samples=4&size=${w}x${h}`);
   // the horizon band of the orbit view (GL rows from the bottom), where fog makes the shading convex
-  // in the albedo: measured there, the encoded reference is 3.6 levels darker than brute force at
-  // N = 16, the linear one 0.7 brighter (brute force itself still gains ~0.2 from N = 8 to 16)
+  // in the albedo: measured there, the encoded reference is 2.9 levels darker than brute force at
+  // N = 16, the linear one 0.4 brighter (refine 3; with 2 levels: 3.6 and 0.7; brute force itself
+  // still gains ~0.2 from N = 8 to 16)
   const crop = [0, 48, w, 20] as const;
   const r = await page.evaluate(async ([crop, w]) => {
     const lab = window.lab;
@@ -361,7 +378,7 @@ test('refgrid=adaptive: where a pixel\'s footprint is long the rays follow it, n
   console.log(`horizon band, reference N=8 minus brute force N=32: adaptive grid ${r.adaptive.toFixed(2)} levels, N x N ${r.square.toFixed(2)}; ${r.bandDiffer} of ${r.bandPixels} band pixels differ`);
   expect(r.square, 'the N x N reference is darker than brute force at the horizon (the encoded bias)').toBeLessThan(-2);
   expect(r.adaptive, 'the adaptive grid is darker too').toBeLessThan(0);
-  // measured: -2.52 against -3.20 levels at this size (at 480x270: -0.91 against -1.76, a 64x64 crop)
+  // measured: -2.21 against -2.83 levels at this size, refine 3 (refine 2: -2.52 against -3.20; at 480x270: -0.73 against -1.76, a 64x64 crop)
   expect(Math.abs(r.adaptive), 'but nearer brute force: its shares filter the long footprints right').toBeLessThan(0.9 * Math.abs(r.square));
   expect(r.bandDiffer, 'the grids differ where the footprint is long').toBeGreaterThan(r.bandPixels / 2);
   expect(r.skyDiffer, 'where the pilot ray sees the sky the grid is N x N: the same image').toBe(0);

@@ -22,7 +22,8 @@
 //     interleaved so load drift hits all alike; and triplanar and tiling-hex refined beside their
 //     plain reference + noise (refine=0, the design before refinement); triplanar refined with
 //     reflight=linear (rays and material in linear light) beside the default, reflight=encoded; both
-//     refined with the default grid (refgrid=adaptive) beside the N x N one (refgrid=square).
+//     refined with the default grid (refgrid=adaptive) beside the N x N one (refgrid=square), and
+//     with the default refinement rule (1, 2, 4 levels, refine 3) beside the one before (2, 2).
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
 // BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
 // BENCH_TECHNIQUES=a,b the typing section's techniques (default all);
@@ -380,7 +381,9 @@ try {
     // the plain N x N reference (refine 0, the design before refinement) and the default, refined
     // where N/2 and N disagree; triplanar, and tiling-hex (the most refined) beside its plain one;
     // and the default grid (refgrid=adaptive) beside the N x N one (aspect 1, before session 20)
+    // and the default rule (thresholds 1, 2, 4 levels, refine 3) beside the one before session 21 (2 levels, refine 2)
     // `params`: page parameters the reference reads (reflight), set before the clock starts and reset after
+    const BEFORE_RULE = { quality: 'reference', refine: 2, thresholds: [2, 2] };
     const time = (o) => page.evaluate(async ({ params, ...o }) => {
       if (params) await window.lab.set({ params });
       const t0 = performance.now();
@@ -394,18 +397,19 @@ try {
       await page.goto(`${base}?technique=${slug}&size=480x270&gui=0&t=2&samples=8`);
       await page.evaluate(() => window.lab.ready);
       const modes = slug === 'triplanar'
-        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false, refine: 0 }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 }, 'reference + noise, refined, reflight=linear': { quality: 'reference', params: { reflight: 'linear' } } }
-        : { 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 } };
+        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false, refine: 0 }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, rule before': BEFORE_RULE, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 }, 'reference + noise, refined, reflight=linear': { quality: 'reference', params: { reflight: 'linear' } } }
+        : { 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, rule before': BEFORE_RULE, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 } };
       const took = Object.fromEntries(Object.keys(modes).map((k) => [k, []]));
       for (let i = 0; i < REF_RUNS; i++) {
         for (const [name, opts] of Object.entries(modes)) {
           const [ms, refined] = await time(opts);
           took[name].push(ms);
-          if (refined.length > 0) refinedAs[opts.params ? 'linear' : opts.aspect === 1 ? `${slug} square` : slug] = refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ');
+          if (refined.length > 0) refinedAs[opts.params ? 'linear' : opts.aspect === 1 ? `${slug} square` : opts.thresholds ? `${slug} before` : slug] = refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ');
         }
       }
       if (slug === 'triplanar') for (const name of ['reference', 'reference + noise', 'reference + noise, refined']) figure(`reference 480x270 N=8, triplanar, ${name}`, took[name], took.brute, 'ms', 'brute force (quality=brute)');
       figure(`reference 480x270 N=8, ${slug}, refined (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise'], 'ms', 'the plain reference + noise (refine=0)');
+      figure(`reference 480x270 N=8, ${slug}, refined, thresholds 1, 2, 4 (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise, refined, rule before'], 'ms', `the rule before session 21, refine 2 at 2 levels each (${refinedAs[`${slug} before`] ?? 'nothing'})`);
       figure(`reference 480x270 N=8, ${slug}, refined, refgrid=adaptive (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise, refined, refgrid=square'], 'ms', `the same, refgrid=square (N x N: ${refinedAs[`${slug} square`] ?? 'nothing'})`);
       if (slug === 'triplanar') figure(`reference 480x270 N=8, triplanar, refined, reflight=linear (${refinedAs.linear ?? 'nothing'})`, took['reference + noise, refined, reflight=linear'], took['reference + noise, refined'], 'ms', 'the same, reflight=encoded (the default)');
     }

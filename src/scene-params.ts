@@ -153,9 +153,9 @@ export const refine: FloatParam = {
   min: 0,
   max: 3,
   step: 1,
-  default: 2,
+  default: 3,
   uniform: false,
-  help: 'quality=reference draws again at 2N the pixels where N/2 and N disagree by 2 levels or more (REFINE_THRESHOLD: unrounded 8-bit levels, any channel), then at 4N where N and 2N still do, up to this many times (0 = plain N x N; brute force is never refined)',
+  help: 'quality=reference draws again at 2N the pixels where N/2 and N disagree by 1 level or more (REFINE_THRESHOLD: unrounded 8-bit levels, any channel), then at 4N where N and 2N still disagree by 2, at 8N by 4 (a level costs 4x the rays of the one before), up to this many times (0 = plain N x N; brute force is never refined)',
 };
 
 export const refLight: ChoiceParam = {

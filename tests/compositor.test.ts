@@ -3,7 +3,7 @@
 // compile errors are reported.
 import { describe, expect, it } from 'vitest';
 import { Compositor, type CompositorDeps, type CompositorScene, type Target } from '../src/app/compositor';
-import { REFINE_THRESHOLD, referenceProgress, referenceStripRows } from '../src/app/reference';
+import { referenceProgress, referenceStripRows, refineThreshold } from '../src/app/reference';
 import type { ProgramRun } from '../src/app/program-run';
 import type { DrawCall } from '../src/gl/draw';
 import type { ProgramInfo } from '../src/gl/program';
@@ -333,16 +333,16 @@ describe('Compositor', () => {
     expect(referenceProgress.label).toContain('2×2 for where to refine');
     expect(referenceProgress.active).toBe(true); // every strip of N and N/2 drawn, and the bar stays: levels may follow
     expect([...floats]).toEqual([['target0', true], ['target1', true]]); // N and N/2 keep their fractions of a level
-    // what the GPU drew (unrounded levels): N/2 and N agree except at two pixels (row 3, x 5: 2 levels,
-    // the threshold; row 15, x 30: 4 levels) and differ by 1.9 levels, below it, at a third (which
-    // rounded to bytes would read 2)
-    expect(REFINE_THRESHOLD).toBe(2);
+    // what the GPU drew (unrounded levels): N/2 and N agree except at two pixels (row 3, x 5: 1 level,
+    // the first level's threshold; row 15, x 30: 4 levels) and differ by 0.95 levels, below it, at a
+    // third (which rounded to bytes would read 1)
+    expect([refineThreshold(1), refineThreshold(2)]).toEqual([1, 2]);
     const px = (x: number, y: number) => 4 * (y * w + x);
     const full = new Float32Array(w * h * 4).fill(100);
     const half = full.slice();
-    half[px(5, 3)] = 102;
+    half[px(5, 3)] = 101;
     half[px(30, 15) + 2] = 96;
-    half[px(10, 10) + 1] = 101.9;
+    half[px(10, 10) + 1] = 100.95;
     images.set('target0', full);
     images.set('target1', half);
     drawn.length = 0;
@@ -358,11 +358,12 @@ describe('Compositor', () => {
     expect(level1[0]?.mask).toBe(masks[0]?.texture);
     // the N/2 image now holds N's pixels where they are drawn again: the estimate becomes |R(N) - R(2N)|
     expect(images.get('target1')?.[px(5, 3)]).toBe(100);
-    expect(images.get('target1')?.[px(10, 10) + 1]).toBeCloseTo(101.9, 4); // not refined: still N/2
+    expect(images.get('target1')?.[px(10, 10) + 1]).toBeCloseTo(100.95, 4); // not refined: still N/2
     expect(referenceProgress.label).toBe('refining 8 pixels at 8×8 rays');
-    // the 2N draw changed one of them by 4 levels (still disagreeing), the other by 1 (settled)
+    // the 2N draw changed one of them by 4 levels (still disagreeing), the other by 1.5: over the
+    // first level's threshold, under the second's (2): settled
     images.get('target0')?.set([104], px(5, 3));
-    images.get('target0')?.set([101], px(30, 15));
+    images.get('target0')?.set([101.5], px(30, 15));
     drawn.length = 0;
     expect(compositor.draw()).toBe(false);
     expect(masks[0]?.disposed).toBe(true);

@@ -4,6 +4,8 @@ import { describe, expect, it } from 'vitest';
 import {
   REFERENCE_GRID_ASPECT,
   REFINE_THRESHOLD,
+  refineThreshold,
+  refineThresholds,
   applyRefinement,
   checkReferenceRequest,
   endProgress,
@@ -28,11 +30,13 @@ describe('reference refinement', () => {
     const [w, h] = [8, 4];
     const data = rgba(w, h, 50);
     const coarser = rgba(w, h, 50);
-    set(coarser, w, 1, 0, 0, 50 + REFINE_THRESHOLD); // red at the threshold: in
-    set(coarser, w, 2, 1, 2, 50 - REFINE_THRESHOLD - 3); // blue, darker: in
-    set(coarser, w, 3, 2, 1, 50 + REFINE_THRESHOLD - 1); // below: out
+    const t = 2; // a later level's threshold (refineThreshold(2))
+    set(coarser, w, 1, 0, 0, 50 + t); // red at the threshold: in
+    set(coarser, w, 2, 1, 2, 50 - t - 3); // blue, darker: in
+    set(coarser, w, 3, 2, 1, 50 + t - 1); // below: out
     set(coarser, w, 4, 3, 3, 0); // alpha is not colour: out
-    const first = refinementMask(w, h, data, coarser);
+    const first = refinementMask(w, h, data, coarser, t);
+    expect(masked(refinementMask(w, h, data, coarser, t - 1))).toContain(2 * w + 3); // a lower threshold takes the third
     // (1, 0) brings its quad at (0, 0), (2, 1) the one at (2, 0): all four pixels of each
     expect(masked(first)).toEqual([0, 1, 2, 3, w, w + 1, w + 2, w + 3]);
     expect(first.count).toBe(8);
@@ -41,25 +45,25 @@ describe('reference refinement', () => {
     // the last level did not draw stays out (its N/2 and N would not be the pair of its estimate)
     const eligible = new Uint8Array(w * h);
     eligible[w + 2] = eligible[3] = eligible[6] = 255;
-    expect(masked(refinementMask(w, h, data, coarser, eligible))).toEqual([3, w + 2]);
+    expect(masked(refinementMask(w, h, data, coarser, t, eligible))).toEqual([3, w + 2]);
     // an odd size: the last column and row are quads of their own
     const [ow, oh] = [3, 3];
     const od = rgba(ow, oh, 9);
     const oc = rgba(ow, oh, 9);
     set(oc, ow, 2, 2, 0, 90);
-    expect(masked(refinementMask(ow, oh, od, oc))).toEqual([8]);
+    expect(masked(refinementMask(ow, oh, od, oc, t))).toEqual([8]);
     set(oc, ow, 1, 0, 0, 90);
-    expect(masked(refinementMask(ow, oh, od, oc))).toEqual([0, 1, 3, 4, 8]);
+    expect(masked(refinementMask(ow, oh, od, oc, t))).toEqual([0, 1, 3, 4, 8]);
   });
 
   it('decides on unrounded levels: just below the threshold stays out, though its bytes would round up to it', () => {
     const [w, h] = [4, 2];
     const data = new Float32Array(w * h * 4).fill(120.2);
     const coarser = data.slice();
-    coarser[0] = 120.2 + REFINE_THRESHOLD - 0.05; // rounds to 122 against 120: 2 levels in bytes, out in levels
+    coarser[0] = 120.2 + REFINE_THRESHOLD - 0.05; // rounds to 121 against 120: 1 level in bytes, out in levels
     coarser[4 * 2 + 1] = 120.2 - REFINE_THRESHOLD; // at it: in
     expect(Math.round(coarser[0] ?? 0) - Math.round(data[0] ?? 0)).toBe(REFINE_THRESHOLD);
-    expect(masked(refinementMask(w, h, data, coarser))).toEqual([2, 3, w + 2, w + 3]);
+    expect(masked(refinementMask(w, h, data, coarser, REFINE_THRESHOLD))).toEqual([2, 3, w + 2, w + 3]);
   });
 
   it('applies a level: where drawn again, the reference so far becomes the coarser image and the finer one the reference', () => {
@@ -97,20 +101,39 @@ describe('reference refinement', () => {
     expect(crop.map(([, r]) => r).reduce((a, b) => a + b, 0)).toBe(50);
   });
 
-  it('the refine parameter\'s help states the threshold the rule applies', () => {
-    expect(refine.help).toContain(`disagree by ${REFINE_THRESHOLD} levels or more`);
+  it('the threshold doubles with each level, as its rays cost 4x the level before: 1, 2, 4 levels', () => {
+    expect(REFINE_THRESHOLD).toBe(1);
+    expect([1, 2, 3].map(refineThreshold)).toEqual([1, 2, 4]);
+    expect(refineThresholds(3)).toEqual([1, 2, 4]);
+    expect(refineThresholds(0)).toEqual([]);
+    expect(refine.default).toBe(3);
+    expect(refineThresholds(refine.max)).toHaveLength(refine.max);
+  });
+
+  it('the refine parameter\'s help states the thresholds the rule applies', () => {
+    expect(refine.help).toContain(`disagree by ${REFINE_THRESHOLD} level or more`);
+    expect(refine.help).toContain(`still disagree by ${refineThreshold(2)}, at 8N by ${refineThreshold(3)}`);
   });
 
   it('checks the levels asked for: 0..3, the page\'s `refine` by default', () => {
     expect(checkReferenceRequest({}, { refine: 1 }, 10, 10, 0).refine).toBe(1);
     expect(checkReferenceRequest({ refine: 0 }, { refine: 3 }, 10, 10, 0).refine).toBe(0);
-    expect(checkReferenceRequest({}, {}, 10, 10, 0).refine).toBe(2);
+    expect(checkReferenceRequest({}, {}, 10, 10, 0).refine).toBe(3);
     expect(() => checkReferenceRequest({ refine: 4 }, {}, 10, 10, 0)).toThrow('refine must be 0..3');
     expect(() => checkReferenceRequest({ refine: 1.5 }, {}, 10, 10, 0)).toThrow('refine must be 0..3');
     // brute force is the plain average it validates against: never refined
     expect(checkReferenceRequest({ quality: 'brute' }, { refine: 2 }, 10, 10, 0).refine).toBe(0);
     expect(checkReferenceRequest({}, { quality: 'brute', refine: 2 }, 10, 10, 0).refine).toBe(0);
     expect(() => checkReferenceRequest({ quality: 'brute', refine: 1 }, {}, 10, 10, 0)).toThrow('never refined');
+  });
+
+  it('takes other thresholds per level only as one positive number per level (the bench compares rules); none by default', () => {
+    expect(checkReferenceRequest({}, {}, 10, 10, 0).thresholds).toBeUndefined();
+    expect(checkReferenceRequest({ refine: 2, thresholds: [2, 2] }, {}, 10, 10, 0).thresholds).toEqual([2, 2]);
+    expect(checkReferenceRequest({ refine: 0, thresholds: [] }, {}, 10, 10, 0).thresholds).toEqual([]);
+    for (const bad of [[2], [2, 0, 4], [2, Number.NaN, 4], '2,2,4', [2, '2', 4]]) {
+      expect(() => checkReferenceRequest({ thresholds: bad as number[] }, {}, 10, 10, 0)).toThrow('thresholds must be 3 or more positive numbers');
+    }
   });
 
   it('lays the rays out on the adaptive grid unless refgrid=square or the request says otherwise; brute force always N x N', () => {

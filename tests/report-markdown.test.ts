@@ -41,7 +41,7 @@ describe('report markdown', () => {
     expect(md).toContain('| (untextured scene) | 0 / 0 |');
     // reference convergence, and the brute-force mode's beside it
     expect(md).toContain('4×4 against 8×8 rays (refined: 1705 px at 16×16, 182 px at 32×32): reference PSNR 49.83 dB (away from silhouettes 51.17 dB) / SSIM 0.9987, 20 s for all; brute force 31.77 dB (31.90 dB) / SSIM 0.9436, 15 s');
-    expect(md).toContain(`differ by ${REFINE_THRESHOLD} levels or more in a channel is drawn again at 2N`);
+    expect(md).toContain(`(\`refine\` levels, 3 by default): the 2×2 quad of a pixel where the reference at N/2 and at N differ by ${REFINE_THRESHOLD} level or more in a channel is drawn again at 2N, at 4N where N and 2N still differ by 2, at 8N by 4`);
     expect(md).toContain('The rays\' mean is kept unrounded (an RGBA32F target)');
     expect(md).toContain('| 8 | 38.00 / 0.9900 | 38.00 / 0.9900 (8225) |');
     expect(md).toContain('| texture | implicit | 22.00 / 0.8800 (floor 48.00 / 0.9990) | 19.90 / 0.8860 (floor 48.00 / 0.9990) | 22.70 / 0.8840 (floor 48.00 / 0.9990) |');

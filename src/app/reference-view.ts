@@ -24,6 +24,7 @@ import {
   referenceStripRows,
   referenceUniforms,
   refineLevels,
+  refineThreshold,
   refinementMask,
   refiningLabel,
   startProgress,
@@ -178,7 +179,7 @@ export class ReferenceView {
     if (!r.level) {
       const data = full.readLevels();
       const coarser = r.coarser ?? half.readLevels();
-      const mask = r.done < levels ? refinementMask(scene.width, scene.height, data, coarser, r.eligible) : undefined;
+      const mask = r.done < levels ? refinementMask(scene.width, scene.height, data, coarser, refineThreshold(r.done + 1), r.eligible) : undefined;
       if (!mask || mask.count === 0) return void (r.settled = true);
       applyRefinement(mask, data, coarser, data); // where masked the N/2 image takes N's pixels (N's are drawn again)
       half.writeLevels(coarser);

@@ -22,7 +22,7 @@
 // the page, a PNG) are the GPU's rounding of the same levels.
 // Refinement (`refine` levels, reference mode only; see refine() below): where that estimate is
 // REFINE_THRESHOLD levels or more the pixel's 2x2 quad is drawn again at 2N, then at 4N where N and
-// 2N still disagree; the estimate there is the last two levels'. Whole quads: the GPU runs them
+// 2N still disagree by twice that, and so on (refineThreshold); the estimate there is the last two levels'. Whole quads: the GPU runs them
 // anyway, and a per-pixel rule leaves the pixels whose N/2 and N agreed by chance at N with an
 // estimate the selection made small (session 18: against N = 64 on a horizon crop, per pixel
 // 37.8 / 41.6 / 43.5 dB for tiling-virtual / hex / histogram with floors of 46.4 / 48.4 / 49.1;
@@ -362,6 +362,8 @@ export interface ReferenceOptions {
   time: number;
   /** Refinement levels (0 = none); N/2 is drawn for them also without `noise`. */
   refine: number;
+  /** Each level's threshold in levels (default refineThresholds: 1, 2, 4); other rules for comparing them (the bench). */
+  thresholds?: readonly number[];
   /** The grid's largest aspect (1 = N x N everywhere): gridAspect() of the page's parameters, as the page's view and capture draw. */
   aspect: number;
 }
@@ -402,7 +404,7 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
     };
     if (!withHalf) return { width, height, mode, n, ...only(full) };
     const half = await render(host, run, { mode, n: h, base: first, crop, at, bar, aspect }, owner);
-    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, base: strips, aspect }, full, half);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, thresholds: opts.thresholds ?? refineThresholds(levels), base: strips, aspect }, full, half);
     const { data, levels: exact, float } = only(full);
     if (!withNoise) return { width, height, mode, n, data, levels: exact, float };
     const coarser = only(half);
@@ -415,14 +417,25 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
 }
 
 /**
- * Refinement: pixels whose noise estimate is at least this many levels (0..255, any channel, of the
- * unrounded levels) are drawn again at 2N. Session 19, orbit view 480x270, N = 4 against 8 away from
- * silhouettes: 8-bit images and 3 levels gave tiling-hex 49.97, tiling-histogram 49.05 and
- * tiling-virtual 47.93 dB; float images and 2 levels 51.1, 50.5 and 48.6 at 1.16x, 1.14x and 1.08x
- * the time (triplanar 53.6 dB from 51.8 at 1.3x). On 8-bit images 2 levels cost triplanar 2.25x for
- * +0.6 dB: rounding alone makes a difference of 0.4 levels read 1 or 0, and one of 1.6 read 2.
+ * Refinement: at the first level, pixels whose noise estimate is at least this many levels (0..255,
+ * any channel, of the unrounded levels) are drawn again at 2N; at each further level the threshold
+ * doubles (refineThreshold). Why doubling: a level draws 4x the rays of the one before, so a pixel
+ * is worth drawing again when its estimated squared error per ray it would cost is above one rate,
+ * e^2 / 4^level >= c, that is e >= sqrt(c) 2^level; and 1 level at the first because the >= 50 dB
+ * the reference aims at allows an error of 0.8 levels. Session 21, orbit view 480x270, N = 4
+ * against 8 away from silhouettes, the rule before (2 levels at every level, refine 2) against
+ * this one (1, 2, 4, refine 3): tiling-virtual 49.57 / 50.49 dB, tiling-hex 51.75 / 52.41,
+ * tiling-histogram 51.64 / 52.73, triplanar 52.48 / 52.99, in 1.31x the time over all techniques
+ * (2, 2, 4: virtual 50.24; a level capped at the plain pass's rays: 49.12). Session 19: float
+ * images instead of 8-bit ones; rounding alone makes a difference of 0.4 levels read 1 or 0.
  */
-export const REFINE_THRESHOLD = 2;
+export const REFINE_THRESHOLD = 1;
+
+/** The threshold of refinement level `level` (1 = N to 2N): REFINE_THRESHOLD doubled at each level after the first. */
+export const refineThreshold = (level: number): number => REFINE_THRESHOLD * 2 ** Math.max(0, level - 1);
+
+/** Each level's threshold up to `levels`, by the rule (refineThreshold). */
+export const refineThresholds = (levels: number): number[] => Array.from({ length: levels }, (_, i) => refineThreshold(i + 1));
 
 /** One refinement level: the N its pixels were drawn again at, and how many. */
 export interface Refinement {
@@ -432,17 +445,17 @@ export interface Refinement {
 
 /**
  * The pixels of the next refinement level: every pixel of each 2x2 quad (even x and y at its
- * corner) that holds one whose estimate |coarser - data| is REFINE_THRESHOLD or more, among the
+ * corner) that holds one whose estimate |coarser - data| is `threshold` or more, among the
  * pixels the previous level drew (`eligible`; all at the first). Whole quads, because a GPU runs a
  * quad's four pixels together (MAIN_REFERENCE runs the rays in all four for their derivatives): its
  * other three pixels come at no cost, and drawn again at 2N their estimate is that of N against 2N.
  */
-export function refinementMask(width: number, height: number, data: ArrayLike<number>, coarser: ArrayLike<number>, eligible?: Uint8Array): PixelMask {
+export function refinementMask(width: number, height: number, data: ArrayLike<number>, coarser: ArrayLike<number>, threshold: number, eligible?: Uint8Array): PixelMask {
   const may = (p: number): boolean => eligible === undefined || eligible[p] !== 0;
   const qw = Math.ceil(width / 2);
   const quad = (p: number): number => (Math.floor(p / width) >> 1) * qw + ((p % width) >> 1);
   const hit = new Uint8Array(qw * Math.ceil(height / 2));
-  for (let p = 0; p < width * height; p++) if (may(p) && maxDiff(coarser, data, p) >= REFINE_THRESHOLD) hit[quad(p)] = 1;
+  for (let p = 0; p < width * height; p++) if (may(p) && maxDiff(coarser, data, p) >= threshold) hit[quad(p)] = 1;
   return pixelMask(width, height, (p) => hit[quad(p)] === 1 && may(p));
 }
 
@@ -469,7 +482,7 @@ async function refine(
   run: ProgramRun,
   size: { width: number; height: number },
   // counted: where the refined pixels are counted (the crop asked for; its grown border is cleared)
-  o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; base: number; aspect: number },
+  o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; thresholds: readonly number[]; base: number; aspect: number },
   data: Drawn,
   coarser: Drawn,
 ): Promise<Refinement[]> {
@@ -478,7 +491,7 @@ async function refine(
   let eligible: Uint8Array | undefined;
   let base = o.base;
   for (let level = 1; level <= o.levels; level++) {
-    const mask = refinementMask(width, height, data.levels, coarser.levels, eligible);
+    const mask = refinementMask(width, height, data.levels, coarser.levels, o.thresholds[level - 1] ?? refineThreshold(level), eligible);
     if (mask.count === 0) break;
     const n = o.n * 2 ** level;
     const strips = passStrips(width, height, n, 0, height, mask).length;
@@ -512,6 +525,7 @@ export interface ReferenceRequest {
   noise?: boolean;
   crop?: Crop;
   aspect?: number;
+  thresholds?: number[];
 }
 
 /** A request checked against the canvas size: bad input throws a message that says what is allowed. */
@@ -530,9 +544,13 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
     throw new Error(`lab.reference: crop must be [x, y, width, height] in whole pixels inside ${width}x${height}`);
   }
   const refine = r.refine === undefined ? refineLevels({ ...params, quality: mode }) : Number(r.refine);
-  if (!Number.isInteger(refine) || refine < 0 || refine > 3) throw new Error('lab.reference: refine must be 0..3 (levels)');
+  if (!Number.isInteger(refine) || refine < 0 || refine > refineParam.max) throw new Error(`lab.reference: refine must be 0..${refineParam.max} (levels)`);
   if (mode === 'brute' && refine > 0 && r.refine !== undefined) throw new Error('lab.reference: brute force is never refined (refine: 0)');
   const aspect = r.aspect ?? gridAspect(params);
   if (!GRID_ASPECTS.includes(aspect)) throw new Error(`lab.reference: aspect must be one of ${GRID_ASPECTS.join(', ')} (the grid's largest aspect; 1 = N x N)`);
-  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine, aspect };
+  const t: unknown = r.thresholds;
+  if (t !== undefined && !(Array.isArray(t) && t.length >= refine && t.every((v) => typeof v === 'number' && Number.isFinite(v) && v > 0))) {
+    throw new Error(`lab.reference: thresholds must be ${refine} or more positive numbers (levels), one per refinement level`);
+  }
+  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine, aspect, thresholds: t as number[] | undefined };
 }

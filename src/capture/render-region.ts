@@ -3,7 +3,7 @@
 // image and u_tileOffset at the rectangle's corner, so each pixel sees the fragCoord, camera and
 // aspect it has in the untiled image. Time can be given per frame (offline recording).
 import type { App } from '../app/app';
-import { applyRefinement, gridAspect, halfN, passStrips, referenceMode, referenceParams, referenceUniforms, refineLevels, refinementMask } from '../app/reference';
+import { applyRefinement, gridAspect, halfN, passStrips, referenceMode, referenceParams, referenceUniforms, refineLevels, refineThreshold, refinementMask } from '../app/reference';
 import { type Rect, cutRect, evenRect } from '../app/quad-align';
 import type { Size } from '../app/url-state';
 import type { DrawCall } from '../gl/draw';
@@ -116,7 +116,7 @@ export class RegionRenderer {
     const data = full.readLevels();
     let eligible: Uint8Array | undefined;
     for (let level = 1; level <= levels; level++) {
-      const mask = refinementMask(r.width, r.height, data, coarser, eligible);
+      const mask = refinementMask(r.width, r.height, data, coarser, refineThreshold(level), eligible);
       if (mask.count === 0) break;
       const tex = new MaskTexture(this.app.drawer.gl, r.width, r.height, mask.bytes);
       const fine = n * 2 ** level;

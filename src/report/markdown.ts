@@ -7,7 +7,8 @@ import { repetitionSection } from './markdown-repetition';
 import { type ReportData, VIEWS } from './types';
 // @ts-expect-error: plain ES module shared with the GPU report script, no type declarations
 import { END, START } from '../../scripts/gpu/gpu-section.mjs';
-import { REFERENCE_GRID_ASPECT, REFINE_THRESHOLD } from '../app/reference';
+import { REFERENCE_GRID_ASPECT, REFINE_THRESHOLD, refineThreshold } from '../app/reference';
+import { refine } from '../scene-params';
 
 function header(d: ReportData): string[] {
   const o = d.options;
@@ -60,8 +61,9 @@ function method(d: ReportData): string[] {
       (c.float
         ? 'The rays\' mean is kept unrounded (an RGBA32F target): the estimate, the refinement and every metric against the reference read its fraction of a level, not 8-bit rounding. '
         : 'The rays\' mean is rounded to 8 bits (this GPU renders to no float target): the estimate and every metric against the reference include that rounding. ') +
-      'Then it **refines** (`refine` levels, 2 by default): the 2×2 quad of a pixel where the reference at N/2 and at N differ by ' +
-      `${REFINE_THRESHOLD} levels or more in a channel is drawn again at 2N, and at 4N where N and 2N still do; its estimate is then the last two ` +
+      `Then it **refines** (\`refine\` levels, ${refine.default} by default): the 2×2 quad of a pixel where the reference at N/2 and at N differ by ` +
+      `${REFINE_THRESHOLD} level or more in a channel is drawn again at 2N, at 4N where N and 2N still differ by ${refineThreshold(2)}, at 8N by ${refineThreshold(3)} ` +
+      '(the threshold doubles as a level costs 4× the rays of the one before: a pixel is drawn again where its estimated squared error per ray is above one rate); its estimate is then the last two ' +
       'levels\' (`src/app/reference.ts`; whole quads, which the GPU runs together anyway: refining only the pixel leaves beside it those whose N/2 and N agreed by chance). `quality=brute` keeps the former mode, every fetch at the finest mip level, never refined. Convergence, triplanar, orbit view, ' +
       `${c.half}×${c.half} against ${c.n}×${c.n} rays (${refinedText(c.refined)}): reference PSNR ${db(c.psnr)} dB (away from silhouettes ${db(c.interiorPsnr)} dB) / SSIM ` +
       `${f4(c.ssim)}, ${c.seconds.toFixed(0)} s for all; brute force ${db(c.brute.psnr)} dB (${db(c.brute.interiorPsnr)} dB) / SSIM ` +
