@@ -1,6 +1,7 @@
 // Shared by the report's in-page modules (page*.ts): showing a state, probes, the scene-axes keys,
 // the references the cost table rendered (reused when a later section asks for the same state).
 import type { Lab } from '../app/lab-api';
+import type { ReferenceImage } from '../app/reference';
 import { formatError } from '../shaders/errors';
 import { type Mask, and, channel, dilate, edgeMask, maskOf, not } from '../../e2e/images';
 import { PROGRESS_PREFIX } from './types';
@@ -49,15 +50,28 @@ export interface Ref {
   half?: Float32Array;
 }
 
-/** References the table rendered, by technique, with the parameters they were rendered with. */
-export const references = new Map<string, Ref & { key: string }>();
+/** A reference the table rendered: the parameters it was rendered with, the whole image, and how long it took. */
+export interface TableReference extends Ref {
+  key: string;
+  image: ReferenceImage;
+  seconds: number;
+}
+
+/** References the table rendered, by technique. */
+export const references = new Map<string, TableReference>();
 export const paramKey = (p: Readonly<Record<string, unknown>>): string => JSON.stringify(Object.entries(p).sort(([a], [b]) => a.localeCompare(b)));
+
+/** The table's reference of the current state, if it rendered exactly this one. */
+export function tableReference(lab: Lab): TableReference | undefined {
+  const s = lab.state();
+  const hit = references.get(s.technique);
+  return hit && hit.key === paramKey(s.params) ? hit : undefined;
+}
 
 /** The reference of the current state: the table's if it rendered exactly this one, else a new one. */
 export async function reference(lab: Lab): Promise<Ref> {
-  const s = lab.state();
-  const hit = references.get(s.technique);
-  if (hit && hit.key === paramKey(s.params)) return hit;
+  const hit = tableReference(lab);
+  if (hit) return hit;
   const r = await lab.reference();
   return { data: r.levels, half: r.noise?.levels };
 }

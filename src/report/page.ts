@@ -5,7 +5,7 @@
 // compute region metrics; pixels never leave the page, only numbers (and two PNGs) come back.
 import type { Lab } from '../app/lab-api';
 import { psnr, ssim } from '../metrics/image-metrics';
-import { interiorMask, paramKey, pngDataUrl, progress, references, show } from './page-common';
+import { interiorMask, paramKey, pngDataUrl, progress, references, show, tableReference } from './page-common';
 import { regionMetrics } from './regions';
 import { type Region, type ReportData, VIEWS } from './types';
 
@@ -33,9 +33,9 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
       last = performance.now();
     },
     onReference: (slug, p, img, ref) => {
-      references.set(slug, { key: paramKey(p), data: ref.levels, half: ref.noise?.levels });
-      regions[slug] = regionMetrics(img, ref.levels, w, h, interior, ref.noise?.levels);
       const now = performance.now();
+      references.set(slug, { key: paramKey(p), data: ref.levels, half: ref.noise?.levels, image: ref, seconds: (now - last) / 1000 });
+      regions[slug] = regionMetrics(img, ref.levels, w, h, interior, ref.noise?.levels);
       const refined = ref.noise?.refined.map((l) => `${l.pixels} px at ${l.n}×${l.n}`).join(', ');
       progress(`reference ${Object.keys(regions).length}/${slugs.length}, ${slug}: ${((now - last) / 1000).toFixed(1)} s${refined ? ` (refined ${refined})` : ''}`);
       last = now;
@@ -52,9 +52,11 @@ export async function convergence(lab: Lab, n: number): Promise<ReportData['refe
   const { width: w, height: h } = await show(lab, 'triplanar', { ...VIEWS.orbit, view: 'shaded', k: 8, samples: n });
   const interior = interiorMask(lab, w, h);
   const agree = async (quality: 'reference' | 'brute') => {
+    // the reference is the cost table's where it rendered this very state (triplanar, k = 8, orbit), with its time
+    const hit = quality === 'reference' ? tableReference(lab) : undefined;
     const t0 = performance.now();
-    const r = await lab.reference({ quality });
-    const seconds = (performance.now() - t0) / 1000;
+    const r = hit?.image ?? (await lab.reference({ quality }));
+    const seconds = hit?.seconds ?? (performance.now() - t0) / 1000;
     const a = r.noise?.levels ?? r.levels;
     return { r, psnr: psnr(a, r.levels), ssim: ssim(a, r.levels, w, h), interiorPsnr: regionMetrics(a, r.levels, w, h, interior).psnr, seconds };
   };
