@@ -181,6 +181,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     const fine = await lab.reference({ samples: 8, refine: 0, noise: false });
     const two = await lab.reference({ refine: 2 });
     const three = await lab.reference({ refine: 3 });
+    const flat = await lab.reference({ refine: 2, thresholds: [1, 1] }); // another rule: the second level at 1 level too
     const quiet = await lab.reference({ noise: false }); // the page's default, refine 3: refined all the same
     // a crop from odd coordinates: drawn over whole quads, so refined as the whole image is; black beside it
     const [cx, cy, cw, ch] = [3, 5, 51, 41];
@@ -239,7 +240,7 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
     }
     const pair = (x: { levels: Float32Array; noise?: { levels: Float32Array } }) => [Array.from(x.noise?.levels ?? []), Array.from(x.levels)];
     const quietSame = quiet.noise === undefined && quiet.data.every((v, i) => v === three.data[i]);
-    return { float: plain.float, fractional, offByMore, values: plain.levels.length, cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, second, under, one: one.noise?.refined, two: two.noise?.refined, three: three.noise?.refined, pairs: [pair(plain), pair(one), pair(two), pair(three)], threeData: Array.from(three.data) };
+    return { float: plain.float, fractional, offByMore, values: plain.levels.length, cropWrong, beside, inCrop, cropRefined: cropped.noise?.refined, quietSame, px, masked, own, wrong, second, under, one: one.noise?.refined, two: two.noise?.refined, three: three.noise?.refined, flat: flat.noise?.refined, pairs: [pair(plain), pair(one), pair(two), pair(three)], threeData: Array.from(three.data) };
   }, [REFINE_THRESHOLD, refineThreshold(2), w] as const);
   expect(r.float, 'the reference draws to RGBA32F (EXT_color_buffer_float; SwiftShader has it)').toBe(true);
   expect(r.fractional, `values of ${r.values} off a whole level by more than 0.01`).toBeGreaterThan(r.values / 10);
@@ -260,6 +261,8 @@ test('the reference refines where N/2 and N disagree: those pixels drawn again a
   expect(r.two?.[1]).toEqual({ n: 16, pixels: r.second }); // only where N and 2N still disagree, by twice the first threshold
   expect(r.second).toBeLessThan(r.masked);
   expect(r.under, 'quads the doubled threshold leaves at 2N that the first one would draw again').toBeGreaterThan(0);
+  // lab.reference({ thresholds }) draws by the rule asked for: at 1 level the second level takes those too
+  expect(r.flat).toEqual([{ n: 8, pixels: r.masked }, { n: 16, pixels: r.second + r.under }]);
   expect(r.three?.slice(0, 2)).toEqual(r.two);
   expect(r.three?.[2]?.n).toBe(32);
   expect(r.three?.[2]?.pixels ?? Infinity).toBeLessThan(r.second);

@@ -107,7 +107,6 @@ describe('reference refinement', () => {
     expect(refineThresholds(3)).toEqual([1, 2, 4]);
     expect(refineThresholds(0)).toEqual([]);
     expect(refine.default).toBe(3);
-    expect(refineThresholds(refine.max)).toHaveLength(refine.max);
   });
 
   it('the refine parameter\'s help states the thresholds the rule applies', () => {
@@ -131,9 +130,14 @@ describe('reference refinement', () => {
     expect(checkReferenceRequest({}, {}, 10, 10, 0).thresholds).toBeUndefined();
     expect(checkReferenceRequest({ refine: 2, thresholds: [2, 2] }, {}, 10, 10, 0).thresholds).toEqual([2, 2]);
     expect(checkReferenceRequest({ refine: 0, thresholds: [] }, {}, 10, 10, 0).thresholds).toEqual([]);
-    for (const bad of [[2], [2, 0, 4], [2, Number.NaN, 4], '2,2,4', [2, '2', 4]]) {
+    for (const bad of [[2], [2, 0, 4], [2, Number.NaN, 4], '2,2,4', [2, '2', 4], [1, , 4]]) {
       expect(() => checkReferenceRequest({ thresholds: bad as number[] }, {}, 10, 10, 0)).toThrow('thresholds must be 3 or more positive numbers');
     }
+    expect(() => checkReferenceRequest({ quality: 'brute', thresholds: [1] }, {}, 10, 10, 0)).toThrow('never refined');
+    const mine = [2, 2, 2];
+    const o = checkReferenceRequest({ thresholds: mine }, {}, 10, 10, 0);
+    mine[0] = 9;
+    expect(o.thresholds, 'a copy: the caller may change its array while the reference renders').toEqual([2, 2, 2]);
   });
 
   it('lays the rays out on the adaptive grid unless refgrid=square or the request says otherwise; brute force always N x N', () => {

@@ -76,6 +76,8 @@ export interface Lab {
    * pixel and over the image) unless `noise: false`. `crop` [x, y, w, h] (GL rows) draws that region only.
    * `refine` (default the page's, 3) levels draw again at 2N, 4N, 8N the pixels where N/2 and N disagree
    * (`noise.refined` says how many, at which N); with `noise: false` too, so the image is the page's.
+   * `thresholds` (one per level, default 1, 2, 4 levels: refineThreshold) only here, to compare rules:
+   * the page's view and PNG capture always take the default.
    * `data` is RGBA8 as the page shows it; `levels` the same unrounded (8-bit levels, RGBA32F where
    * the GPU renders float: `float`), what the estimate, the refinement and metrics read.
    */

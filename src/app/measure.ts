@@ -97,10 +97,11 @@ export interface MeasureOptions {
    */
   params?: Record<string, Record<string, unknown>>;
   /**
-   * Called with each technique's image and its reference (RGBA8, bottom-up) as they are compared:
-   * lets a caller in the page (the report) add region metrics without rendering either again.
+   * Called with each technique's image and its reference (RGBA8, bottom-up) as they are compared,
+   * and the seconds the reference took to render: lets a caller in the page (the report) add region
+   * metrics, or reuse the reference, without rendering either again.
    */
-  onReference?: (technique: string, params: Readonly<ParamValues>, image: Uint8Array, reference: ReferenceImage) => void;
+  onReference?: (technique: string, params: Readonly<ParamValues>, image: Uint8Array, reference: ReferenceImage, seconds: number) => void;
   /** Called once the timed draws are done, before the first reference (the report's progress). */
   onTimed?: () => void;
 }
@@ -203,7 +204,9 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
         vsOneFetch: oneFetch ? gpu.medianMs / Math.max(oneFetch.medianMs, 1e-6) : undefined,
       };
       if (opts.reference !== false) {
+        const t0 = performance.now();
         const ref = await referenceImage(host, r, { width, height }, { n, pinOwner: owner, time: scene.time, refine: refineLevels(scene.params), aspect: gridAspect(scene.params) });
+        const seconds = (performance.now() - t0) / 1000;
         const img = images[i] ?? new Uint8Array(0);
         // against the unrounded levels: the reference's own, not its 8-bit copy's rounding
         const [exact, half] = [ref.levels, ref.noise?.levels];
@@ -212,7 +215,7 @@ export async function measure(host: MeasureHost, opts: MeasureOptions = {}): Pro
           ssim: ssim(img, exact, width, height),
           ...(half ? { floor: { psnr: psnr(half, exact), ssim: ssim(half, exact, width, height) } } : {}),
         };
-        opts.onReference?.(r.tech.slug, r.params, img, ref);
+        opts.onReference?.(r.tech.slug, r.params, img, ref, seconds);
       }
       rows.push(row);
     }

@@ -471,7 +471,7 @@ export function applyRefinement<T extends Uint8Array | Float32Array>(mask: Pixel
 /**
  * Adaptive refinement, in place: where N/2 and N disagree, the pixel is drawn again at 2N (its N
  * image becomes the coarser one, the 2N image the reference); then at 4N where that pair still
- * disagrees, up to `levels`. Why: a reference's error is not spread evenly. Where each ray's share
+ * disagrees by the level's threshold (o.thresholds, by default refineThreshold: doubling), up to `levels`. Why: a reference's error is not spread evenly. Where each ray's share
  * of the pixel covers several cells of a tiling method (offsets, rotations and blend weights that
  * jump within the share) or an edge, N only converges like ~1/N, and those pixels, about a tenth
  * of the image at the horizon, hold nearly all of the error; everywhere else the shares' filters
@@ -516,7 +516,8 @@ const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>, p: number): number 
 /**
  * What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise
  * estimate, a crop, refinement levels (default `refine`), the grid's largest aspect (default
- * the page's `refgrid`: REFERENCE_GRID_ASPECT, or 1 = N x N everywhere).
+ * the page's `refgrid`: REFERENCE_GRID_ASPECT, or 1 = N x N everywhere), each level's threshold
+ * (default refineThresholds).
  */
 export interface ReferenceRequest {
   samples?: number;
@@ -525,6 +526,7 @@ export interface ReferenceRequest {
   noise?: boolean;
   crop?: Crop;
   aspect?: number;
+  /** Each refinement level's threshold in levels (default 1, 2, 4: refineThreshold); lab.reference only, the page's view and capture take the default. */
   thresholds?: number[];
 }
 
@@ -549,8 +551,13 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
   const aspect = r.aspect ?? gridAspect(params);
   if (!GRID_ASPECTS.includes(aspect)) throw new Error(`lab.reference: aspect must be one of ${GRID_ASPECTS.join(', ')} (the grid's largest aspect; 1 = N x N)`);
   const t: unknown = r.thresholds;
-  if (t !== undefined && !(Array.isArray(t) && t.length >= refine && t.every((v) => typeof v === 'number' && Number.isFinite(v) && v > 0))) {
-    throw new Error(`lab.reference: thresholds must be ${refine} or more positive numbers (levels), one per refinement level`);
+  let thresholds: number[] | undefined;
+  if (t !== undefined) {
+    if (mode === 'brute') throw new Error('lab.reference: brute force is never refined (no thresholds)');
+    // an index loop, not every(): a sparse array's holes must not pass
+    const ok = Array.isArray(t) && t.length >= refine && Array.from({ length: t.length }, (_, i) => t[i] as unknown).every((v) => typeof v === 'number' && Number.isFinite(v) && v > 0);
+    if (!ok) throw new Error(`lab.reference: thresholds must be ${refine} or more positive numbers (levels), one per refinement level`);
+    thresholds = (t as number[]).slice(); // a copy: the caller's array may change while it renders
   }
-  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine, aspect, thresholds: t as number[] | undefined };
+  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine, aspect, thresholds };
 }

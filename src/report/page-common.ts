@@ -50,7 +50,7 @@ export interface Ref {
   half?: Float32Array;
 }
 
-/** A reference the table rendered: the parameters it was rendered with, the whole image, and how long it took. */
+/** A reference the table rendered: the parameters it was rendered with, the whole image, and how long it took to render. */
 export interface TableReference extends Ref {
   key: string;
   image: ReferenceImage;
@@ -61,11 +61,14 @@ export interface TableReference extends Ref {
 export const references = new Map<string, TableReference>();
 export const paramKey = (p: Readonly<Record<string, unknown>>): string => JSON.stringify(Object.entries(p).sort(([a], [b]) => a.localeCompare(b)));
 
-/** The table's reference of the current state, if it rendered exactly this one. */
+/**
+ * The table's reference of the current state, if it rendered exactly this one. Not under
+ * quality=brute: the table then draws it unrefined (refineLevels), where lab.reference() refines.
+ */
 export function tableReference(lab: Lab): TableReference | undefined {
   const s = lab.state();
   const hit = references.get(s.technique);
-  return hit && hit.key === paramKey(s.params) ? hit : undefined;
+  return hit && s.params.quality !== 'brute' && hit.key === paramKey(s.params) ? hit : undefined;
 }
 
 /** The reference of the current state: the table's if it rendered exactly this one, else a new one. */

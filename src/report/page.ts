@@ -32,9 +32,9 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
       progress(`timed draws: ${((performance.now() - last) / 1000).toFixed(1)} s`);
       last = performance.now();
     },
-    onReference: (slug, p, img, ref) => {
+    onReference: (slug, p, img, ref, seconds) => {
       const now = performance.now();
-      references.set(slug, { key: paramKey(p), data: ref.levels, half: ref.noise?.levels, image: ref, seconds: (now - last) / 1000 });
+      references.set(slug, { key: paramKey(p), data: ref.levels, half: ref.noise?.levels, image: ref, seconds });
       regions[slug] = regionMetrics(img, ref.levels, w, h, interior, ref.noise?.levels);
       const refined = ref.noise?.refined.map((l) => `${l.pixels} px at ${l.n}×${l.n}`).join(', ');
       progress(`reference ${Object.keys(regions).length}/${slugs.length}, ${slug}: ${((now - last) / 1000).toFixed(1)} s${refined ? ` (refined ${refined})` : ''}`);
