@@ -151,6 +151,15 @@ test('the reference converges where brute force does not: its noise in lab.refer
   expect(share, `share of pixels where the reference agrees with itself: ${share.toFixed(3)}`).toBeGreaterThan(0.2); // measured here: 0.35 at 240x136, N = 4
   expect(share).toBeLessThan(1);
   await expect(page.locator('#legend')).toContainText('reference noise');
+  // the gain is the display's: the heatmap of the images already drawn, at once (no bar, no strip)
+  await page.evaluate(() => window.lab?.set({ params: { gain: 32 } }));
+  await expect(bar, 'a gain change draws no reference again').toBeHidden({ timeout: 1 });
+  const hotter = await captureCanvas(page);
+  let coldAt32 = 0;
+  for (let i = 0; i < hotter.length; i += 4) if (Math.abs((hotter[i] ?? 0) - 13) <= 2 && Math.abs((hotter[i + 2] ?? 0) - 77) <= 2) coldAt32++;
+  expect(coldAt32, `cold pixels at gain 32: ${coldAt32}, at 8: ${cold}`).toBeLessThan(cold);
+  await page.evaluate(() => window.lab?.set({ params: { gain: 8 } }));
+  expect(same(await captureCanvas(page), noise), 'back at gain 8: the same heatmap').toBe(0);
   // brute force in the same view is visibly noisier
   await page.evaluate(() => window.lab?.set({ params: { quality: 'brute' } }));
   await expect(bar).toBeVisible();

@@ -325,6 +325,41 @@ describe('Compositor', () => {
     expect(compositor.progress).toBe(1);
   });
 
+  it('the noise view and its gain show the image already drawn: no strip is drawn again; a parameter of the image draws it again', () => {
+    const [w, h, n] = [40, 20, 4];
+    const { compositor, drawn, diffs, scene } = setup({ params: { quality: 'reference', samples: n, refine: 1 }, width: w, height: h });
+    let frames = 0;
+    while (!compositor.draw() && frames < 100) frames++; // N, N/2 (for the refinement), and the level if any pixel asks
+    expect(frames).toBeGreaterThan(0);
+    const strips = () => drawn.filter((d) => d.program === 'triplanar:ref').length;
+    const before = strips();
+    scene.params = { ...scene.params, view: 'noise', gain: 8 };
+    expect(compositor.draw(), 'the heatmap of the images at hand, in the same frame').toBe(true);
+    scene.params = { ...scene.params, gain: 32 };
+    expect(compositor.draw()).toBe(true);
+    expect(strips(), 'strips drawn again for a view or gain change').toBe(before);
+    expect(diffs.map((d) => d[2])).toEqual([8, 32]);
+    scene.params = { ...scene.params, view: 'shaded' };
+    expect(compositor.draw()).toBe(true);
+    expect(strips()).toBe(before);
+    // what the image is drawn from does restart it
+    scene.params = { ...scene.params, samples: 2 };
+    expect(compositor.draw()).toBe(false);
+    expect(strips()).toBeGreaterThan(before);
+  });
+
+  it('without refinement the shaded reference has no N/2 image: the noise view draws it', () => {
+    const [h, n] = [20, 4];
+    const { compositor, drawn, scene } = setup({ params: { quality: 'reference', samples: n, refine: 0 }, height: h });
+    while (!compositor.draw());
+    const before = drawn.filter((d) => d.program === 'triplanar:ref' && d.uniforms.u_refN === n / 2).length;
+    expect(before).toBe(0);
+    scene.params = { ...scene.params, view: 'noise' };
+    let frames = 0;
+    while (!compositor.draw() && frames < 100) frames++;
+    expect(drawn.filter((d) => d.program === 'triplanar:ref' && d.uniforms.u_refN === n / 2).length).toBeGreaterThan(0);
+  });
+
   it('refines: after N and N/2 it draws again at 2N, then 4N, only the pixels where the two still disagree', () => {
     const [w, h, n] = [40, 20, 4];
     const { compositor, drawn, scene, images, masks, floats } = setup({ params: { quality: 'reference', samples: n, refine: 2 }, width: w, height: h });

@@ -6,6 +6,7 @@
 // error, where it is.
 import type { DrawCall } from '../gl/draw';
 import type { ParamValues } from '../params';
+import { budget, diffGain } from '../scene-params';
 import type { Technique } from '../techniques';
 import type { Target } from './offscreen-target';
 import type { DrawCallFor, ProgramRun } from './program-run';
@@ -70,6 +71,10 @@ interface Strips {
   row: number;
 }
 
+/** Parameters only the display reads (the heatmaps' gain, the frame budget): not part of what a reference image is drawn from. */
+const DISPLAY_ONLY: readonly string[] = [diffGain.name, budget.name];
+const drawnFrom = (params: Readonly<ParamValues>): ParamValues => Object.fromEntries(Object.entries(params).filter(([k]) => !DISPLAY_ONLY.includes(k)));
+
 /** The refinement after both images: levels done, the one drawing, and which pixels the last one drew. */
 interface Refining {
   done: number;
@@ -110,7 +115,10 @@ export class ReferenceView {
     const params = referenceParams(mode, scene.params);
     // with time running a restart per frame would never finish: the image holds the instant it
     // started at (its progress label says which); paused, a new time is a new image
-    const key = JSON.stringify([this.deps.version(), scene.channelGeneration, scene.tech.slug, scene.params, scene.paused ? scene.time : 'running', w, h]);
+    // the image's key: what it is drawn from, not how it is shown (view=noise draws the shaded
+    // image, its heatmap's gain is the display's): switching to the noise view, or dragging its gain,
+    // shows the image already drawn instead of drawing it again
+    const key = JSON.stringify([this.deps.version(), scene.channelGeneration, scene.tech.slug, drawnFrom(params), withHalf, scene.paused ? scene.time : 'running', w, h]);
     const restart = key !== this.key;
     const at = frozenAt(restart ? scene.time : this.at);
     const call = run && drawCall({ ...at, ...referenceUniforms(mode, n, false, gridAspect(scene.params)) }, { ...run, params });
