@@ -554,8 +554,8 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
   let thresholds: number[] | undefined;
   if (t !== undefined) {
     if (mode === 'brute') throw new Error('lab.reference: brute force is never refined (no thresholds)');
-    // an index loop, not every(): a sparse array's holes must not pass
-    const ok = Array.isArray(t) && t.length >= refine && Array.from({ length: t.length }, (_, i) => t[i] as unknown).every((v) => typeof v === 'number' && Number.isFinite(v) && v > 0);
+    // Array.from, not every() on the array itself: a sparse array's holes read undefined and fail
+    const ok = Array.isArray(t) && t.length >= refine && Array.from(t as unknown[]).every((v) => typeof v === 'number' && Number.isFinite(v) && v > 0);
     if (!ok) throw new Error(`lab.reference: thresholds must be ${refine} or more positive numbers (levels), one per refinement level`);
     thresholds = (t as number[]).slice(); // a copy: the caller's array may change while it renders
   }

@@ -51,7 +51,7 @@ export interface Ref {
 }
 
 /** A reference the table rendered: the parameters it was rendered with, the whole image, and how long it took to render. */
-export interface TableReference extends Ref {
+export interface TableReference {
   key: string;
   image: ReferenceImage;
   seconds: number;
@@ -73,9 +73,7 @@ export function tableReference(lab: Lab): TableReference | undefined {
 
 /** The reference of the current state: the table's if it rendered exactly this one, else a new one. */
 export async function reference(lab: Lab): Promise<Ref> {
-  const hit = tableReference(lab);
-  if (hit) return hit;
-  const r = await lab.reference();
+  const r = tableReference(lab)?.image ?? (await lab.reference());
   return { data: r.levels, half: r.noise?.levels };
 }
 

@@ -34,7 +34,7 @@ export async function table(lab: Lab, slugs: string[], draws: number, params: Re
     },
     onReference: (slug, p, img, ref, seconds) => {
       const now = performance.now();
-      references.set(slug, { key: paramKey(p), data: ref.levels, half: ref.noise?.levels, image: ref, seconds });
+      references.set(slug, { key: paramKey(p), image: ref, seconds });
       regions[slug] = regionMetrics(img, ref.levels, w, h, interior, ref.noise?.levels);
       const refined = ref.noise?.refined.map((l) => `${l.pixels} px at ${l.n}×${l.n}`).join(', ');
       progress(`reference ${Object.keys(regions).length}/${slugs.length}, ${slug}: ${((now - last) / 1000).toFixed(1)} s${refined ? ` (refined ${refined})` : ''}`);
