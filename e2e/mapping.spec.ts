@@ -138,6 +138,33 @@ test('no NaN or Inf at k = 1, 8, 64, 128: every direction, the exact cube diagon
   expect(consoleErrors).toEqual([]);
 });
 
+test('the objects lie inside the bounding box where the scene\'s marches stop: every point m outside it is at least m from every object', async ({ page, consoleErrors }) => {
+  await openLab(page, `technique=triplanar&t=2&${SMALL}`);
+  const img = await probe(page, 'scene-box');
+  const ok = maskOf(channel(img, 0), (v) => v > 127);
+  const beyond = channel(img, 1);
+  // per margin (the probe's rows of cells, GL order): the points checked and how close an object comes
+  const rows = [0, 1, 2].map((level) => {
+    const y0 = Math.floor((level * img.height) / 3) + 1;
+    const y1 = Math.floor(((level + 1) * img.height) / 3) - 1;
+    let failed = 0;
+    let closest = 255;
+    for (let y = y0; y < y1; y++)
+      for (let x = 0; x < img.width; x++) {
+        const i = y * img.width + x;
+        if (!ok[i]) failed++;
+        closest = Math.min(closest, beyond[i] ?? 255);
+      }
+    return { level, points: (y1 - y0) * img.width, failed, closest };
+  });
+  const msg = rows.map((r) => `margin ${['0.002', '0.05', '0.17'][r.level]}: ${r.failed} of ${r.points} points nearer an object than the margin, the nearest ${r.closest / 100} beyond it`).join('; ');
+  log(msg);
+  for (const r of rows) expect(r.failed, msg).toBe(0);
+  // the box is tight: the sphere touches its +z face, so the nearest object is within a hundredth of the margin there
+  expect(Math.min(...rows.map((r) => r.closest)), msg).toBe(0);
+  expect(consoleErrors).toEqual([]);
+});
+
 test('gradients: texture() differs from textureGrad() on the axis-switch lines and nearly nowhere else', async ({ page, consoleErrors }) => {
   // hardware derivatives for the grad lookup: then both differentiate in screen space and differ
   // ONLY in the coordinate they differentiate (jumping vs continuous), so silhouettes cancel out

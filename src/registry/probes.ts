@@ -41,6 +41,7 @@ export const PROBES: readonly Technique[] = [
     6,
     paramsOf('biplanar'),
   ),
+  probe('scene-box', "every point just outside the objects' bounding box (where the scene's marches stop) is at least that far from every object", 0, paramsOf('biplanar')),
   probe('biplanar-weights', 'NaN/Inf and weight-sum flags of sampleBiplanar over every direction', 2, [k, channelParam(0, 'stones')]),
   probe(
     'ray-differentials-reference',

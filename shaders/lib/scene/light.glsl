@@ -22,8 +22,11 @@ vec3 sceneSky(vec3 rd) {
 
 float sceneShadow(vec3 ro, vec3 rd) {
     vec2 slab = sceneSlab(ro, rd);
-    float res = 1.0, t = max(slab.x, 0.02);
-    for (int i = 0; i < 32 && t < slab.y; i++) {
+    // every step has t < slab.y: outside the objects' box grown by a tenth of that, 10 d / t > 1
+    // and leaves res at 1, so the march ends there with the same result (none if it misses)
+    vec2 box = sceneBox(ro, rd, 0.1 * slab.y + 0.01);
+    float res = 1.0, t = max(slab.x, 0.02), tEnd = box.x <= box.y ? min(slab.y, box.y) : 0.0;
+    for (int i = 0; i < 32 && t < tEnd; i++) {
         float d = sceneObjects(ro + rd * t).x;
         res = min(res, 10.0 * d / t);
         if (res < 0.01) break;

@@ -5,6 +5,8 @@
 // normals) and a row of thin poles in the back (silhouettes for the ray-differential views).
 // Helpers used only here: the primitives sdSphere, sdRoundBox, sdTorus, sdPole and opNearest
 // (the closer of two (distance, id) pairs).
+// An object moved or added here must stay inside SCENE_BOX_MIN..MAX (scene/trace.glsl): the
+// marches stop where a ray leaves that box.
 // Distance functions after Inigo Quilez, https://iquilezles.org/articles/distfunctions
 #ifndef SCENE_SDF
 #define SCENE_SDF
