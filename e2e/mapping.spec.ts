@@ -141,26 +141,25 @@ test('no NaN or Inf at k = 1, 8, 64, 128: every direction, the exact cube diagon
 test('the objects lie inside the bounding box where the scene\'s marches stop: every point m outside it is at least m from every object', async ({ page, consoleErrors }) => {
   await openLab(page, `technique=triplanar&t=2&${SMALL}`);
   const img = await probe(page, 'scene-box');
-  const ok = maskOf(channel(img, 0), (v) => v > 127);
+  const ok = channel(img, 0);
   const beyond = channel(img, 1);
-  // per margin (the probe's rows of cells, GL order): the points checked and how close an object comes
-  const rows = [0, 1, 2].map((level) => {
-    const y0 = Math.floor((level * img.height) / 3) + 1;
-    const y1 = Math.floor(((level + 1) * img.height) / 3) - 1;
-    let failed = 0;
-    let closest = 255;
-    for (let y = y0; y < y1; y++)
-      for (let x = 0; x < img.width; x++) {
-        const i = y * img.width + x;
-        if (!ok[i]) failed++;
-        closest = Math.min(closest, beyond[i] ?? 255);
-      }
-    return { level, points: (y1 - y0) * img.width, failed, closest };
-  });
+  const margin = channel(img, 2);
+  // per margin (the probe writes each pixel's cell row in b): the points checked and how close an object comes
+  const rows = [0, 1, 2].map((level) => ({ level, points: 0, failed: 0, closest: 255 }));
+  for (let i = 0; i < ok.length; i++) {
+    const r = rows[margin[i] ?? 0];
+    if (!r) throw new Error(`scene-box: margin index ${margin[i]} at pixel ${i}`);
+    r.points++;
+    if ((ok[i] ?? 0) < 128) r.failed++;
+    r.closest = Math.min(r.closest, beyond[i] ?? 255);
+  }
   const msg = rows.map((r) => `margin ${['0.002', '0.05', '0.17'][r.level]}: ${r.failed} of ${r.points} points nearer an object than the margin, the nearest ${r.closest / 100} beyond it`).join('; ');
   log(msg);
-  for (const r of rows) expect(r.failed, msg).toBe(0);
-  // the box is tight: the sphere touches its +z face, so the nearest object is within a hundredth of the margin there
+  for (const r of rows) {
+    expect(r.points, msg).toBeGreaterThan(0);
+    expect(r.failed, msg).toBe(0);
+  }
+  // the box is tight: the sphere touches its +z face, so somewhere an object is within 0.005 of the margin
   expect(Math.min(...rows.map((r) => r.closest)), msg).toBe(0);
   expect(consoleErrors).toEqual([]);
 });

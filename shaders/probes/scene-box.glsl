@@ -3,7 +3,7 @@
 // +y, -z, +z) across, a margin m (0.002, 0.05, 0.17: the trace's) up; each pixel is a point on the
 // plane m outside its face, over the face grown by m on each side, so its distance to the box is
 // m or more. r = 255 where sceneObjects there is at least m (what the marches' early end needs),
-// g = the distance beyond m in hundredths of a unit (0..255), b = the cell's margin index.
+// g = the distance beyond m in hundredths of a unit (0..255), b = the cell's margin index (0..2).
 #include "../lib/scene/trace.glsl"
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
@@ -14,10 +14,10 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     int axis = face / 2;
     vec3 lo = SCENE_BOX_MIN - m, hi = SCENE_BOX_MAX + m;
     // the face's two in-plane axes span the grown box; the third sits on the grown face
-    vec3 p = mix(lo, hi, vec3(st, st.x));
+    vec3 p;
     if (axis == 0) p = vec3(face == 0 ? lo.x : hi.x, mix(lo.y, hi.y, st.x), mix(lo.z, hi.z, st.y));
-    if (axis == 1) p = vec3(mix(lo.x, hi.x, st.x), face == 2 ? lo.y : hi.y, mix(lo.z, hi.z, st.y));
-    if (axis == 2) p = vec3(mix(lo.x, hi.x, st.x), mix(lo.y, hi.y, st.y), face == 4 ? lo.z : hi.z);
+    else if (axis == 1) p = vec3(mix(lo.x, hi.x, st.x), face == 2 ? lo.y : hi.y, mix(lo.z, hi.z, st.y));
+    else p = vec3(mix(lo.x, hi.x, st.x), mix(lo.y, hi.y, st.y), face == 4 ? lo.z : hi.z);
     float d = sceneObjects(p).x;
     fragColor = vec4(d >= m * (1.0 - 1e-4) ? 1.0 : 0.0, clamp((d - m) * 100.0, 0.0, 255.0) / 255.0, float(level) / 255.0, 1.0);
 }

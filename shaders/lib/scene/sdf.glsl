@@ -12,7 +12,7 @@
 #define SCENE_SDF
 
 const float ID_SKY = 0.0, ID_GROUND = 1.0, ID_SPHERE = 2.0, ID_BOX = 3.0, ID_TORUS = 4.0, ID_POLE = 5.0;
-const float SCENE_TOP = 3.2; // every object lies in 0 <= y <= SCENE_TOP: rays march only in that slab
+const float SCENE_TOP = 3.2; // no object reaches above SCENE_TOP (the poles' round ends dip under the ground): rays march only in 0 <= y <= SCENE_TOP
 
 float sdSphere(vec3 p, float r) { return length(p) - r; }
 

@@ -35,7 +35,10 @@ const vec3 SCENE_BOX_MIN = vec3(-3.65, -0.05, -4.55), SCENE_BOX_MAX = vec3(3.65,
 
 // the parameter range [t0, t1] where the ray is inside the box grown by m on every side (t0 > t1:
 // it misses). A ray that leaves a convex box never comes back, and outside the grown box every
-// point is at least m from every object: a march can stop where this range ends
+// point is at least m from every object: a march can stop where this range ends. The callers' 0.01
+// on top of m absorbs float error, the 1e-6 that stands for a zero direction component (the ray
+// drifts at most 1e-6 t from the line the range is computed for) and any object poking out of the
+// box by less than that
 vec2 sceneBox(vec3 ro, vec3 rd, float m) {
     vec3 inv = 1.0 / mix(rd, vec3(1e-6), lessThan(abs(rd), vec3(1e-6)));
     vec3 a = (SCENE_BOX_MIN - m - ro) * inv, b = (SCENE_BOX_MAX + m - ro) * inv;
