@@ -10,7 +10,7 @@
 #include "../lib/sample/scene.glsl"
 #include "../lib/debug/scene-color.glsl"
 
-// sceneTrace stops within 0.0004 t of the surface: most of a sub-pixel step far away, so refine
+// sceneTrace stops within SCENE_HIT_EPS t of the surface: most of a sub-pixel step far away, so refine
 SceneHit refinedHit(vec2 fc) {
     SceneHit h = sceneTrace(fc);
     if (h.id > ID_GROUND) {

@@ -12,6 +12,10 @@
 #include "sdf.glsl"
 
 const float SCENE_FAR = 400.0;
+// the march hits where an object is nearer than SCENE_HIT_EPS t, so a point SCENE_HIT_MARGIN or
+// more from every object is never a hit (t < SCENE_FAR, and 0.01 of slack: see sceneBox)
+const float SCENE_HIT_EPS = 0.0004;
+const float SCENE_HIT_MARGIN = SCENE_HIT_EPS * SCENE_FAR + 0.01;
 
 struct SceneHit {
     vec3  ro, rd;  // the pixel's ray
@@ -63,13 +67,13 @@ SceneHit sceneTrace(vec2 fragCoord) {
     if (tGround < SCENE_FAR) { h.t = tGround; h.id = ID_GROUND; }
 
     // the march stops where the ray leaves the objects' box grown by the largest hit distance
-    // (0.0004 t, t < SCENE_FAR): beyond it no step can hit, so the image is the same, bit for bit,
+    // (SCENE_HIT_MARGIN): beyond it no step can hit, so the image is the same, bit for bit,
     // and a ray that misses the box (the sky, the ground beside and far beyond the objects) marches none
-    vec2 slab = sceneSlab(h.ro, h.rd), box = sceneBox(h.ro, h.rd, 0.0004 * SCENE_FAR + 0.01);
+    vec2 slab = sceneSlab(h.ro, h.rd), box = sceneBox(h.ro, h.rd, SCENE_HIT_MARGIN);
     float t = slab.x, tEnd = box.x <= box.y ? min(min(slab.y, h.t), box.y) : 0.0;
     for (int i = 0; i < 160 && t < tEnd; i++) {
         vec2 d = sceneObjects(h.ro + h.rd * t);
-        if (d.x < 0.0004 * t) { h.t = t; h.id = d.y; break; }
+        if (d.x < SCENE_HIT_EPS * t) { h.t = t; h.id = d.y; break; }
         t += d.x;
     }
     h.pos = h.ro + h.rd * h.t;
