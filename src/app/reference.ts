@@ -27,8 +27,9 @@
 // estimate the selection made small (session 18: against N = 64 on a horizon crop, per pixel
 // 37.8 / 41.6 / 43.5 dB for tiling-virtual / hex / histogram with floors of 46.4 / 48.4 / 49.1;
 // per quad 42.0 / 46.7 / 48.6 with floors of 44.5 / 47.1 / 48.0). Unlike the footprint rule tried before
-// (below), the estimate picks only the pixels whose error is large, ~10% of a tiling method's image
-// and ~1% of triplanar's. Where the error shrinks more slowly than 1/N (tiling methods at the horizon:
+// (below), the estimate picks only the pixels whose error is large: the far ground (session 23, N = 8,
+// orbit view: at the first level 30% of triplanar's image, 25-37% of the tiling methods', 58% of
+// tiling-histogram's; under 2% at the third). Where the error shrinks more slowly than 1/N (tiling methods at the horizon:
 // ~N^-0.9, +5.5 dB per doubling, measured in session 14), the last pair's difference understates the
 // finer one's error by up to ~0.6 dB.
 // The rays are averaged as the encoded colours they return, and that is why the reference stays
@@ -70,7 +71,14 @@ export interface ReferenceHost {
 
 /** Reference strips are sized so one frame costs about this many plain frames. */
 const REFERENCE_FRAME_COST = 4;
-/** Anisotropy the reference asks for (clamped to what the GPU has): sub-ray footprints at the horizon are long and thin. */
+/**
+ * Anisotropy the reference asks for (clamped to what the GPU has): sub-ray footprints at the horizon
+ * are long and thin. Session 23, 480x270 orbit view, N = 8, self-agreement away from silhouettes of
+ * triplanar / tiling-hex / virtual / histogram: 16, 8, 4 and 2 within 0.04 dB of each other
+ * (52.99 / 52.41 / 50.49 / 52.73 at 16), 1 (trilinear) 1.1-1.2 dB lower with twice the refined
+ * pixels; the four references' time at 16 / 8 / 4 / 2 / 1: 123 / 119 / 105 / 119 / 115 s, within
+ * run-to-run noise: the anisotropic taps are not what a reference costs on SwiftShader.
+ */
 export const REFERENCE_ANISO = 16;
 /**
  * The largest aspect of a reference's grid of rays (MAIN_REFERENCE): N*a columns by N/a rows, a a
