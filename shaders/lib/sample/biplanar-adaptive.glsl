@@ -39,10 +39,10 @@ vec4 sampleBiplanarAdaptive(sampler2D s, vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, f
     float t = sampleAdaptiveMix(n, zone);
     vec3 w = mix(wb, wt, t);
     // project + fetch the two biplanar planes, gradients swizzled like the coordinates
-    vec4 c = fetchGrad(s, vec2(p[ma.y], p[ma.z]), vec2(dpdx[ma.y], dpdx[ma.z]), vec2(dpdy[ma.y], dpdy[ma.z])) * w[ma.x]
-           + fetchGrad(s, vec2(p[me.y], p[me.z]), vec2(dpdx[me.y], dpdx[me.z]), vec2(dpdy[me.y], dpdy[me.z])) * w[me.x];
+    vec4 c = fetchGradWeighted(s, vec2(p[ma.y], p[ma.z]), vec2(dpdx[ma.y], dpdx[ma.z]), vec2(dpdy[ma.y], dpdy[ma.z]), w[ma.x])
+           + fetchGradWeighted(s, vec2(p[me.y], p[me.z]), vec2(dpdx[me.y], dpdx[me.z]), vec2(dpdy[me.y], dpdy[me.z]), w[me.x]);
     // the third plane only inside the zone: a per-pixel branch, so explicit gradients
-    if (t > 0.0) c += fetchGrad(s, vec2(p[mi.y], p[mi.z]), vec2(dpdx[mi.y], dpdx[mi.z]), vec2(dpdy[mi.y], dpdy[mi.z])) * w[mi.x];
+    if (t > 0.0) c += fetchGradWeighted(s, vec2(p[mi.y], p[mi.z]), vec2(dpdx[mi.y], dpdx[mi.z]), vec2(dpdy[mi.y], dpdy[mi.z]), w[mi.x]);
 #ifdef LAB_INSTRUMENT
     g_weights = w;
 #endif

@@ -16,16 +16,15 @@ vec4 sampleBiplanar(sampler2D s, vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, float k) 
     BiplanarPlanes b = sampleBiplanarPlanes(n, k);
     ivec3 ma = b.ma, me = b.me;
     // project + fetch: the gradients are swizzled exactly like the coordinates, so they stay the
-    // derivatives of a continuous position even where the plane switches between pixels
-    vec4 x = fetchGrad(s, vec2(p[ma.y], p[ma.z]), vec2(dpdx[ma.y], dpdx[ma.z]), vec2(dpdy[ma.y], dpdy[ma.z]));
-    vec4 y = fetchGrad(s, vec2(p[me.y], p[me.z]), vec2(dpdx[me.y], dpdx[me.z]), vec2(dpdy[me.y], dpdy[me.z]));
-    // blend (weights already sum to 1)
+    // derivatives of a continuous position even where the plane switches between pixels; each fetch
+    // times its weight (they already sum to 1)
 #ifdef LAB_INSTRUMENT
     g_weights = vec3(0.0);
     g_weights[ma.x] = b.w.x;
     g_weights[me.x] += b.w.y;
 #endif
-    return x * b.w.x + y * b.w.y;
+    return fetchGradWeighted(s, vec2(p[ma.y], p[ma.z]), vec2(dpdx[ma.y], dpdx[ma.z]), vec2(dpdy[ma.y], dpdy[ma.z]), b.w.x)
+         + fetchGradWeighted(s, vec2(p[me.y], p[me.z]), vec2(dpdx[me.y], dpdx[me.z]), vec2(dpdy[me.y], dpdy[me.z]), b.w.y);
 }
 
 #endif

@@ -2,6 +2,8 @@
 // g_fetches (in instrumented programs: common/globals.glsl), so the fetch-count view and
 // lab.fetches() can never drift from what the code does.
 //   vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy)  textureGrad with explicit derivatives
+//   vec4 fetchGradWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w)
+//                                                            w times fetchGrad: a term of a blend
 //   vec4 fetchTex(sampler2D s, vec2 uv)                      texture() with implicit derivatives
 //   vec4 fetchMean(sampler2D s)                              the coarsest mip level: the texture's mean colour
 //   vec4 fetchTable(sampler2D t, vec2 uv)                    a lookup-table read (level 0), counted in g_tableFetches
@@ -34,6 +36,19 @@ vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
     g_fetches++;
 #endif
     return fetchEncoded(textureGrad(s, uv, dx * g_footprint.x, dy * g_footprint.y));
+}
+
+// A term of weight 0 is 0 whatever the texel is (textures hold finite values), so a ground-truth
+// reference that does not count fetches reads nothing for it: the same image bit for bit, and fewer
+// reads where a blend gives whole planes no weight (triplanar's and biplanar's on the ground and on
+// the cube's faces, two of triplanar's three planes). Everywhere else, and wherever the instrumentation
+// counts (the fetch views, lab.fetches(), the reference of view=fetches), every term is read as the
+// technique reads it.
+vec4 fetchGradWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w) {
+#if defined(LAB_REFERENCE) && !defined(LAB_INSTRUMENT)
+    if (w == 0.0) return vec4(0.0);
+#endif
+    return fetchGrad(s, uv, dx, dy) * w;
 }
 
 vec4 fetchTex(sampler2D s, vec2 uv) {

@@ -10,16 +10,15 @@
 #include "triplanar-weights.glsl"
 
 vec4 sampleTriplanar(sampler2D s, vec3 p, vec3 n, vec3 dpdx, vec3 dpdy, float k) {
-    // project + fetch: gradients are swizzled exactly like the coordinates
-    vec4 x = fetchGrad(s, p.yz, dpdx.yz, dpdy.yz);
-    vec4 y = fetchGrad(s, p.zx, dpdx.zx, dpdy.zx);
-    vec4 z = fetchGrad(s, p.xy, dpdx.xy, dpdy.xy);
     // blend weights (largest kept at 1 before pow(), so nothing underflows at high k)
     vec3 w = sampleTriplanarWeights(n, k);
 #ifdef LAB_INSTRUMENT
     g_weights = w;
 #endif
-    return x * w.x + y * w.y + z * w.z;
+    // project + fetch, each times its weight: gradients are swizzled exactly like the coordinates
+    return fetchGradWeighted(s, p.yz, dpdx.yz, dpdy.yz, w.x)
+         + fetchGradWeighted(s, p.zx, dpdx.zx, dpdy.zx, w.y)
+         + fetchGradWeighted(s, p.xy, dpdx.xy, dpdy.xy, w.z);
 }
 
 #endif
