@@ -404,6 +404,33 @@ test('refgrid=adaptive: where a pixel\'s footprint is long the rays follow it, n
   expect(consoleErrors).toEqual([]);
 });
 
+test('a reference reads no texel for a blend term of weight 0 (two of triplanar\'s planes on the ground): the same levels and noise as when every fetch is read', async ({ page, consoleErrors }) => {
+  test.setTimeout(180_000);
+  await openLab(page, 'technique=triplanar&t=2&samples=4&size=160x90');
+  const r = await page.evaluate(async () => {
+    const lab = window.lab;
+    if (!lab) throw new Error('no lab');
+    const out: { technique: string; levels: number; noise: number; refined: string; refinedEvery: string }[] = [];
+    for (const technique of ['triplanar', 'biplanar', 'biplanar-adaptive']) {
+      await lab.set({ technique });
+      const skip = await lab.reference({});
+      const every = await lab.reference({ everyFetch: true });
+      const differ = (a: Float32Array | undefined, b: Float32Array | undefined) => (a && b && a.length === b.length ? a.reduce((n, v, i) => n + (v === b[i] ? 0 : 1), 0) : -1);
+      const levels = (x: typeof skip) => (x.noise?.refined ?? []).map((l) => `${l.pixels}@${l.n}`).join(' ');
+      out.push({ technique, levels: differ(skip.levels, every.levels), noise: differ(skip.noise?.levels, every.noise?.levels), refined: levels(skip), refinedEvery: levels(every) });
+    }
+    return out;
+  });
+  for (const t of r) {
+    expect(t.levels, `${t.technique}: reference levels that differ when weight-0 terms are read too`).toBe(0);
+    expect(t.noise, `${t.technique}: noise-estimate levels that differ`).toBe(0);
+    expect(t.refined, `${t.technique}: the same pixels refined`).toBe(t.refinedEvery);
+    expect(t.refined, `${t.technique}: refinement ran (the comparison covers the refined levels too)`).not.toBe('');
+  }
+  await expect(page.evaluate(() => window.lab?.reference({ everyFetch: 1 as unknown as boolean }))).rejects.toThrow('everyFetch must be true or false');
+  expect(consoleErrors).toEqual([]);
+});
+
 test('quality=reference with view=fetches: each ray counts its own fetches, so the reference shows the heat of the plain view where every pixel runs the same count', async ({ page, consoleErrors }) => {
   // triplanar: 3 fetches in every pixel (section 1 of the report), so every ray's heat is the plain
   // pixel's and the mean of N x N of them too, but at the silhouettes (rays on two sides); a count

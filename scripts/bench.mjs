@@ -23,12 +23,15 @@
 //     plain reference + noise (refine=0, the design before refinement); triplanar refined with
 //     reflight=linear (rays and material in linear light) beside the default, reflight=encoded; both
 //     refined with the default grid (refgrid=adaptive) beside the N x N one (refgrid=square), and
-//     with the default refinement rule (1, 2, 4 levels, refine 3) beside the one before (2, 2).
+//     with the default refinement rule (1, 2, 4 levels, refine 3) beside the one before (2, 2); and
+//     triplanar and biplanar refined beside the same with every fetch read (lab.reference
+//     everyFetch: blend terms of weight 0 read their texel too, as before session 23; same image).
 // Renders on SwiftShader (CPU): absolute numbers are this machine's, ratios are the point.
 // BENCH_RUNS (default 7) repeats; BENCH_ONLY=hot,first,typing,cpu,instrument,capture,histogram,reference picks sections;
 // BENCH_TECHNIQUES=a,b the typing section's techniques (default all);
 // BENCH_DRAWS (default 7) draws per program and round in the instrument section; BENCH_REF_RUNS
-// (default 2) repeats of the reference section; BENCH_PORT the server port; BENCH_TYPING_QUERY
+// (default 2) repeats of the reference section; BENCH_REF_TECHNIQUES=a,b its techniques (default
+// triplanar,tiling-hex,biplanar); BENCH_PORT the server port; BENCH_TYPING_QUERY
 // more URL parameters for the typing pages (e.g. &budget=20); BENCH_LATENCY_SAMPLES (default 40)
 // inputs per typing and slider figure.
 import { execFileSync } from 'node:child_process';
@@ -393,24 +396,30 @@ try {
       return [ms, r.noise?.refined ?? []];
     }, o);
     const refinedAs = {};
-    for (const slug of ['triplanar', 'tiling-hex']) {
+    const EVERY = { quality: 'reference', everyFetch: true };
+    const MODES = {
+      triplanar: { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false, refine: 0 }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, rule before': BEFORE_RULE, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 }, 'reference + noise, refined, reflight=linear': { quality: 'reference', params: { reflight: 'linear' } }, 'reference + noise, refined, every fetch': EVERY },
+      'tiling-hex': { 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, rule before': BEFORE_RULE, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 } },
+      biplanar: { 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, every fetch': EVERY },
+    };
+    for (const slug of (process.env.BENCH_REF_TECHNIQUES ?? 'triplanar,tiling-hex,biplanar').split(',')) {
+      if (!MODES[slug]) throw new Error(`BENCH_REF_TECHNIQUES: ${slug} is not one of ${Object.keys(MODES).join(', ')}`);
       await page.goto(`${base}?technique=${slug}&size=480x270&gui=0&t=2&samples=8`);
       await page.evaluate(() => window.lab.ready);
-      const modes = slug === 'triplanar'
-        ? { brute: { quality: 'brute', noise: false }, reference: { quality: 'reference', noise: false, refine: 0 }, 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, rule before': BEFORE_RULE, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 }, 'reference + noise, refined, reflight=linear': { quality: 'reference', params: { reflight: 'linear' } } }
-        : { 'reference + noise': { quality: 'reference', noise: true, refine: 0 }, 'reference + noise, refined': { quality: 'reference' }, 'reference + noise, refined, rule before': BEFORE_RULE, 'reference + noise, refined, refgrid=square': { quality: 'reference', aspect: 1 } };
+      const modes = MODES[slug];
       const took = Object.fromEntries(Object.keys(modes).map((k) => [k, []]));
       for (let i = 0; i < REF_RUNS; i++) {
         for (const [name, opts] of Object.entries(modes)) {
           const [ms, refined] = await time(opts);
           took[name].push(ms);
-          if (refined.length > 0) refinedAs[opts.params ? 'linear' : opts.aspect === 1 ? `${slug} square` : opts.thresholds ? `${slug} before` : slug] = refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ');
+          if (refined.length > 0) refinedAs[opts.params ? 'linear' : opts.aspect === 1 ? `${slug} square` : opts.thresholds ? `${slug} before` : opts.everyFetch ? `${slug} every` : slug] = refined.map((l) => `${l.pixels} px at ${l.n}`).join(', ');
         }
       }
       if (slug === 'triplanar') for (const name of ['reference', 'reference + noise', 'reference + noise, refined']) figure(`reference 480x270 N=8, triplanar, ${name}`, took[name], took.brute, 'ms', 'brute force (quality=brute)');
-      figure(`reference 480x270 N=8, ${slug}, refined (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise'], 'ms', 'the plain reference + noise (refine=0)');
-      figure(`reference 480x270 N=8, ${slug}, refined, thresholds 1, 2, 4 (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise, refined, rule before'], 'ms', `the rule before session 21, refine 2 at 2 levels each (${refinedAs[`${slug} before`] ?? 'nothing'})`);
-      figure(`reference 480x270 N=8, ${slug}, refined, refgrid=adaptive (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise, refined, refgrid=square'], 'ms', `the same, refgrid=square (N x N: ${refinedAs[`${slug} square`] ?? 'nothing'})`);
+      if (modes['reference + noise']) figure(`reference 480x270 N=8, ${slug}, refined (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise'], 'ms', 'the plain reference + noise (refine=0)');
+      if (modes['reference + noise, refined, rule before']) figure(`reference 480x270 N=8, ${slug}, refined, thresholds 1, 2, 4 (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise, refined, rule before'], 'ms', `the rule before session 21, refine 2 at 2 levels each (${refinedAs[`${slug} before`] ?? 'nothing'})`);
+      if (modes['reference + noise, refined, refgrid=square']) figure(`reference 480x270 N=8, ${slug}, refined, refgrid=adaptive (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise, refined, refgrid=square'], 'ms', `the same, refgrid=square (N x N: ${refinedAs[`${slug} square`] ?? 'nothing'})`);
+      if (modes['reference + noise, refined, every fetch']) figure(`reference 480x270 N=8, ${slug}, refined, weight-0 terms read nothing (${refinedAs[slug] ?? 'nothing'})`, took['reference + noise, refined'], took['reference + noise, refined, every fetch'], 'ms', `the same, every fetch read (everyFetch, before session 23: ${refinedAs[`${slug} every`] ?? 'nothing'})`);
       if (slug === 'triplanar') figure(`reference 480x270 N=8, triplanar, refined, reflight=linear (${refinedAs.linear ?? 'nothing'})`, took['reference + noise, refined, reflight=linear'], took['reference + noise, refined'], 'ms', 'the same, reflight=encoded (the default)');
     }
   }

@@ -146,9 +146,19 @@ describe('reference refinement', () => {
     expect(checkReferenceRequest({}, { refgrid: 'square' }, 10, 10, 0).aspect).toBe(1);
     expect(checkReferenceRequest({ aspect: 2 }, { refgrid: 'square' }, 10, 10, 0).aspect).toBe(2);
     expect(() => checkReferenceRequest({ aspect: 3 }, {}, 10, 10, 0)).toThrow('aspect must be one of 1, 2, 4, 8');
-    expect(referenceUniforms('reference', 8, false, REFERENCE_GRID_ASPECT)).toEqual({ u_footprint: 1 / 8, u_refN: 8, u_refMasked: false, u_refAspect: REFERENCE_GRID_ASPECT });
+    expect(referenceUniforms('reference', 8, false, REFERENCE_GRID_ASPECT)).toEqual({ u_footprint: 1 / 8, u_refN: 8, u_refMasked: false, u_refAspect: REFERENCE_GRID_ASPECT, u_refEveryFetch: false });
     expect(referenceUniforms('reference', 8, true, 1)).toMatchObject({ u_refMasked: true, u_refAspect: 1 });
-    expect(referenceUniforms('brute', 8, false, 4)).toEqual({ u_footprint: 0, u_refN: 8, u_refMasked: false, u_refAspect: 1 });
+    expect(referenceUniforms('brute', 8, false, 4)).toEqual({ u_footprint: 0, u_refN: 8, u_refMasked: false, u_refAspect: 1, u_refEveryFetch: false });
+  });
+
+  it('skips the texels of blend terms of weight 0 unless the request says everyFetch; the switch is set on every draw', () => {
+    expect(checkReferenceRequest({}, {}, 10, 10, 0).everyFetch).toBeUndefined();
+    expect(checkReferenceRequest({ everyFetch: true }, {}, 10, 10, 0).everyFetch).toBe(true);
+    expect(checkReferenceRequest({ everyFetch: false }, {}, 10, 10, 0).everyFetch).toBe(false);
+    expect(() => checkReferenceRequest({ everyFetch: 'yes' as unknown as boolean }, {}, 10, 10, 0)).toThrow('everyFetch must be true or false');
+    // a program keeps a uniform's last value: a draw that did not set it would inherit a timing run's true
+    expect(referenceUniforms('reference', 8, false, 4)).toHaveProperty('u_refEveryFetch', false);
+    expect(referenceUniforms('reference', 8, true, 4, true)).toHaveProperty('u_refEveryFetch', true);
   });
 
   it('the bar is its last starter\'s: another render\'s steps, levels and end leave it alone', () => {

@@ -115,10 +115,12 @@ export const halfN = (n: number): number => Math.max(1, Math.round(n / 2));
 
 /**
  * Uniforms of a reference draw at N x N rays; `masked`: a refinement pass, only the pixels of its
- * mask; `aspect`: the grid's largest aspect (brute force's grid is always N x N).
+ * mask; `aspect`: the grid's largest aspect (brute force's grid is always N x N); `everyFetch`: blend
+ * terms of weight 0 read their texel too (ReferenceOptions.everyFetch). Always every one of them: a
+ * program keeps a uniform's last value, and the page's view, capture and lab.reference share programs.
  */
-export function referenceUniforms(mode: ReferenceMode, n: number, masked: boolean, aspect: number): Record<string, number | boolean> {
-  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: masked, u_refAspect: mode === 'brute' ? 1 : aspect };
+export function referenceUniforms(mode: ReferenceMode, n: number, masked: boolean, aspect: number, everyFetch = false): Record<string, number | boolean> {
+  return { u_footprint: mode === 'brute' ? 0 : 1 / n, u_refN: n, u_refMasked: masked, u_refAspect: mode === 'brute' ? 1 : aspect, u_refEveryFetch: everyFetch };
 }
 
 /** The parameters a reference draws with: the shaded image, and for `reference` the best sampler. */
@@ -236,6 +238,8 @@ interface Pass {
   bar: object;
   /** The grid's largest aspect (ReferenceOptions.aspect). */
   aspect: number;
+  /** ReferenceOptions.everyFetch. */
+  everyFetch: boolean;
 }
 
 /** Pixels of an image to draw again: 1 byte each (0 or 255, bottom-up rows), and how many per row. */
@@ -305,7 +309,7 @@ export function passStrips(width: number, height: number, n: number, y0: number,
 async function render(host: ReferenceHost, run: ProgramRun, pass: Pass, pinOwner: object): Promise<Drawn> {
   const built = compileReference(host, run.tech, run.params.view);
   if (!built.info) throw new Error(`the reference of ${run.tech.slug} does not compile`);
-  const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n, pass.mask !== undefined, pass.aspect) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
+  const call = host.drawCall({ ...pass.at, ...referenceUniforms(pass.mode, pass.n, pass.mask !== undefined, pass.aspect, pass.everyFetch) }, { info: built.info, tech: run.tech, params: referenceParams(pass.mode, run.params) });
   if (!call) throw new Error('nothing to draw');
   const target = new RenderTarget(host.gl, { float: true });
   let mask: MaskTexture | undefined;
@@ -374,6 +378,11 @@ export interface ReferenceOptions {
   thresholds?: readonly number[];
   /** The grid's largest aspect (1 = N x N everywhere): gridAspect() of the page's parameters, as the page's view and capture draw. */
   aspect: number;
+  /**
+   * Blend terms of weight 0 read their texel too (default false: they read none, fetchGradWeighted in
+   * shaders/lib/sample/fetch.glsl). The same image bit for bit; for timing what the skip saves.
+   */
+  everyFetch?: boolean;
 }
 
 /** Uniform overrides that hold Shadertoy's clock at `time`: every draw of one measurement sees the same instant. */
@@ -395,6 +404,7 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
   const owner = opts.pinOwner ?? {};
   const bar = {};
   const aspect = opts.aspect;
+  const everyFetch = opts.everyFetch === true;
   // a crop is drawn over whole 2x2 quads of the image (quad-align.ts) and what lies beside it is
   // cleared again at the end: its pixels are refined as in the whole image
   const crop = opts.crop && cropOfRect(evenRect(size, rectOfCrop(opts.crop)));
@@ -405,14 +415,14 @@ export async function referenceImage(host: ReferenceHost, run: ProgramRun, size:
     // with time running the page's clock moves on between strips: both passes render the instant
     // the reference started at, or N/2 against N would measure the sun's motion, not the noise
     const at = frozenAt(opts.time);
-    const full = await render(host, run, { mode, n, base: 0, crop, at, bar, aspect }, owner);
+    const full = await render(host, run, { mode, n, base: 0, crop, at, bar, aspect, everyFetch }, owner);
     const only = (d: Drawn): Drawn => {
       if (opts.crop && crop) for (const px of [d.data, d.levels]) keepCrop(px, width, opts.crop, crop);
       return d;
     };
     if (!withHalf) return { width, height, mode, n, ...only(full) };
-    const half = await render(host, run, { mode, n: h, base: first, crop, at, bar, aspect }, owner);
-    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, thresholds: opts.thresholds ?? refineThresholds(levels), base: strips, aspect }, full, half);
+    const half = await render(host, run, { mode, n: h, base: first, crop, at, bar, aspect, everyFetch }, owner);
+    const refined = await refine(host, run, { width, height }, { mode, n, crop, counted: opts.crop, at, owner, bar, levels, thresholds: opts.thresholds ?? refineThresholds(levels), base: strips, aspect, everyFetch }, full, half);
     const { data, levels: exact, float } = only(full);
     if (!withNoise) return { width, height, mode, n, data, levels: exact, float };
     const coarser = only(half);
@@ -490,7 +500,7 @@ async function refine(
   run: ProgramRun,
   size: { width: number; height: number },
   // counted: where the refined pixels are counted (the crop asked for; its grown border is cleared)
-  o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; thresholds: readonly number[]; base: number; aspect: number },
+  o: { mode: ReferenceMode; n: number; crop?: Crop; counted?: Crop; at: Record<string, unknown>; owner: object; bar: object; levels: number; thresholds: readonly number[]; base: number; aspect: number; everyFetch: boolean },
   data: Drawn,
   coarser: Drawn,
 ): Promise<Refinement[]> {
@@ -504,7 +514,7 @@ async function refine(
     const n = o.n * 2 ** level;
     const strips = passStrips(width, height, n, 0, height, mask).length;
     extendProgress(strips, refiningLabel(mask.count, n), o.bar);
-    const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar, aspect: o.aspect }, o.owner);
+    const fine = await render(host, run, { mode: o.mode, n, base, crop: o.crop, at: o.at, mask, bar: o.bar, aspect: o.aspect, everyFetch: o.everyFetch }, o.owner);
     base += strips;
     applyRefinement(mask, data.data, coarser.data, fine.data);
     applyRefinement(mask, data.levels, coarser.levels, fine.levels);
@@ -525,7 +535,7 @@ const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>, p: number): number 
  * What lab.reference() accepts: N (default `samples`), the mode (default the page's), the noise
  * estimate, a crop, refinement levels (default `refine`), the grid's largest aspect (default
  * the page's `refgrid`: REFERENCE_GRID_ASPECT, or 1 = N x N everywhere), each level's threshold
- * (default refineThresholds).
+ * (default refineThresholds), whether blend terms of weight 0 read their texel (default false).
  */
 export interface ReferenceRequest {
   samples?: number;
@@ -536,6 +546,8 @@ export interface ReferenceRequest {
   aspect?: number;
   /** Each refinement level's threshold in levels (default 1, 2, 4: refineThreshold); lab.reference only, the page's view and capture take the default. */
   thresholds?: number[];
+  /** Blend terms of weight 0 read their texel too (ReferenceOptions.everyFetch); lab.reference only. */
+  everyFetch?: boolean;
 }
 
 /** A request checked against the canvas size: bad input throws a message that says what is allowed. */
@@ -567,5 +579,7 @@ export function checkReferenceRequest(r: ReferenceRequest, params: Readonly<Para
     if (!ok) throw new Error(`lab.reference: thresholds must be ${refine} or more positive numbers (levels), one per refinement level`);
     thresholds = (t as number[]).slice(); // a copy: the caller's array may change while it renders
   }
-  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine, aspect, thresholds };
+  const everyFetch: unknown = r.everyFetch;
+  if (everyFetch !== undefined && typeof everyFetch !== 'boolean') throw new Error('lab.reference: everyFetch must be true or false');
+  return { n, mode, noise: r.noise, crop: c as Crop | undefined, time, refine, aspect, thresholds, everyFetch };
 }

@@ -80,9 +80,13 @@ export const REFERENCE_DEFINE = '#define LAB_REFERENCE 1';
 /**
  * The reference's pilot read-out: the scene's footprint (shaders/lib/scene/footprint.glsl) records
  * how much longer a pixel's step along screen x is than along y on the surface, |dp/dx| / |dp/dy|;
- * 0 where no footprint was taken (the sky, a shader without the scene library).
+ * 0 where no footprint was taken (the sky, a shader without the scene library). And the switch that
+ * makes a reference read the texels of blend terms of weight 0 too (the same image, for timing it).
  */
-export const REFERENCE_GLOBALS = 'float g_refAniso = 0.0;';
+export const REFERENCE_GLOBALS = [
+  'float g_refAniso = 0.0;',
+  'uniform bool u_refEveryFetch; // lab.reference({ everyFetch: true }): a blend term of weight 0 reads its texel too (fetchGradWeighted in lib/sample/fetch.glsl)',
+].join('\n');
 
 /**
  * `plain`: Shadertoy's header alone, for imported shaders that must see exactly what the site gives.

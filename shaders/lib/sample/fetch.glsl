@@ -46,7 +46,7 @@ vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
 // technique reads it.
 vec4 fetchGradWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w) {
 #if defined(LAB_REFERENCE) && !defined(LAB_INSTRUMENT)
-    if (w == 0.0) return vec4(0.0);
+    if (w == 0.0 && !u_refEveryFetch) return vec4(0.0); // u_refEveryFetch: lab.reference({ everyFetch: true }), to time it
 #endif
     return fetchGrad(s, uv, dx, dy) * w;
 }
