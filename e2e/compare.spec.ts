@@ -404,14 +404,14 @@ test('refgrid=adaptive: where a pixel\'s footprint is long the rays follow it, n
   expect(consoleErrors).toEqual([]);
 });
 
-test('a reference reads no texel for a blend term of weight 0 (two of triplanar\'s planes on the ground): the same levels and noise as when every fetch is read', async ({ page, consoleErrors }) => {
+test('a reference reads no texel for a blend term of weight 0 (two of triplanar\'s planes on the ground, tiling-offset\'s points outside its band): the same levels and noise as when every fetch is read', async ({ page, consoleErrors }) => {
   test.setTimeout(180_000);
   await openLab(page, 'technique=triplanar&t=2&samples=4&size=160x90');
   const r = await page.evaluate(async () => {
     const lab = window.lab;
     if (!lab) throw new Error('no lab');
     const out: { technique: string; levels: number; noise: number; refined: string; refinedEvery: string }[] = [];
-    for (const technique of ['triplanar', 'biplanar', 'biplanar-adaptive']) {
+    for (const technique of ['triplanar', 'biplanar', 'biplanar-adaptive', 'tiling-offset']) {
       await lab.set({ technique });
       const skip = await lab.reference({});
       const every = await lab.reference({ everyFetch: true });

@@ -41,7 +41,8 @@ vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
 // A term of weight 0 is 0 whatever the texel is (textures hold finite values), so a ground-truth
 // reference that does not count fetches reads nothing for it: the same image bit for bit, and fewer
 // reads where a blend gives whole planes no weight (triplanar's and biplanar's on the ground and on
-// the cube's faces, two of triplanar's three planes). Everywhere else, and wherever the instrumentation
+// the cube's faces, two of triplanar's three planes; tiling-offset's lattice points outside its
+// smoothstep's band, through tilingFetchWeighted). Everywhere else, and wherever the instrumentation
 // counts (the fetch views, lab.fetches(), the reference of view=fetches), every term is read as the
 // technique reads it.
 vec4 fetchGradWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w) {

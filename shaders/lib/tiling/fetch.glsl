@@ -1,6 +1,7 @@
 // tilingFetch: one fetch of a per-tile transformed uv, for the texture-repetition techniques.
 // Source: Inigo Quilez, https://iquilezles.org/articles/texturerepetition
 //   vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy)
+//   vec4 tilingFetchWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w)   w times tilingFetch
 //   "s" texture, "uv" the tile's transformed coordinate (it jumps at tile borders), "dx"/"dy" the
 //   screen-space derivatives of the CONTINUOUS uv, transformed like uv (a mirror flips their sign)
 // textureGrad with those derivatives selects the same mip on both sides of a tile border: no seam.
@@ -20,6 +21,16 @@ vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
     if (u_grads == GRADS_IMPLICIT) return fetchTex(s, uv); // deliberately wrong, to show the seams
 #endif
     return fetchGrad(s, uv, dx, dy);
+}
+
+// w times tilingFetch, a term of a blend: in a reference a term of weight 0 reads no texel
+// (fetchGradWeighted in ../sample/fetch.glsl; the same image bit for bit)
+vec4 tilingFetchWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w) {
+#ifdef LAB_REFERENCE
+    return fetchGradWeighted(s, uv, dx, dy, w);
+#else
+    return tilingFetch(s, uv, dx, dy) * w;
+#endif
 }
 
 #endif

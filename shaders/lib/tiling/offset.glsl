@@ -37,8 +37,9 @@ vec4 tilingOffset(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float v, float w, bool
         vec2 bw = mix(1.0 - b, b, g);
         float wk = bw.x * bw.y;
         w2 += wk * wk;
-        // fetch: the uv and its derivatives transformed alike
-        col += wk * tilingFetch(s, uv * m + o, dx * m, dy * m);
+        // fetch: the uv and its derivatives transformed alike (outside the smoothstep's band, the
+        // weight of two or three of the four points is exactly 0: a reference reads no texel for them)
+        col += tilingFetchWeighted(s, uv * m + o, dx * m, dy * m, wk);
 #ifdef LAB_INSTRUMENT
         dbg += wk * (0.15 + 0.85 * vec3(o, 0.5 * dot(step(m, vec2(0.0)), vec2(1.0))));
 #endif
