@@ -5,7 +5,8 @@
 // pixels away from silhouettes), then the reference against brute force at a high count on a
 // 64x64 crop at the horizon and one on an object. With --timing only: what the report's cost table
 // spends on references, per technique with the table's parameters, brute force at N without an
-// estimate (the report's reference before the refined one) against the default refined reference.
+// estimate, every fetch read (the report's reference before the refined one, as it was drawn then)
+// against the default refined reference.
 // With --truth N (default --no-self --no-bias, --techniques as given): the reference at --n against
 // the same mode at N x N rays (plain) on the crops, beside what its floor claims there.
 // --set: parameters for the self-agreement, --truth and bias runs (e.g. --set contrast=0, or
@@ -60,7 +61,7 @@ try {
   );
   if (timing) {
     const all = only ? only.split(',') : await page.evaluate(() => window.lab.techniques().map((t) => t.slug));
-    console.log(`the cost table's references, ${width}x${height}, orbit view, N=${n}: brute force without an estimate against the refined reference with its N/2 (s)`);
+    console.log(`the cost table's references, ${width}x${height}, orbit view, N=${n}: brute force without an estimate, every fetch read, against the refined reference with its N/2 (s)`);
     let brute = 0;
     let refined = 0;
     for (const s of all) {

@@ -82,7 +82,7 @@ export async function bias(lab: Lab, technique: string, crop: Crop, n: number, b
 
 export interface ReferenceTime {
   technique: string;
-  /** Seconds for brute force at N x N without an estimate: the reference the report drew before the refined one. */
+  /** Seconds for brute force at N x N without an estimate, every fetch read: the reference the report drew before the refined one. */
   brute: number;
   /** Seconds for the reference as the report draws it now: N x N and N/2, refined. */
   refined: number;
@@ -100,7 +100,8 @@ export async function referenceTimes(lab: Lab, slugs: string[], n: number, chann
   for (const slug of slugs) {
     await show(lab, slug, { ...VIEWS.orbit, view: 'shaded', samples: n, ...(channels[slug] ?? {}), ...(TABLE_PARAMS[slug] ?? {}) });
     const t0 = performance.now();
-    await lab.reference({ samples: n, quality: 'brute', noise: false });
+    // everyFetch: as it was drawn then, before weight-0 blend terms read no texel (session 23)
+    await lab.reference({ samples: n, quality: 'brute', noise: false, everyFetch: true });
     const t1 = performance.now();
     const r = await lab.reference({ samples: n });
     out.push({ technique: slug, brute: (t1 - t0) / 1000, refined: (performance.now() - t1) / 1000, refinedPixels: r.noise?.refined ?? [] });
