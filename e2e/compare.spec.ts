@@ -406,18 +406,47 @@ test('refgrid=adaptive: where a pixel\'s footprint is long the rays follow it, n
 
 test('a reference reads no texel for a blend term of weight 0 (two of triplanar\'s planes on the ground, tiling-offset\'s points outside its band): the same levels and noise as when every fetch is read', async ({ page, consoleErrors }) => {
   test.setTimeout(180_000);
+  // the values the page gives the shader's switch, by uniform name: the comparison below means
+  // something only if lab.reference({ everyFetch: true }) reaches it (twgl ignores an unknown name)
+  await page.addInitScript(() => {
+    const names = new WeakMap<WebGLUniformLocation, string>();
+    const seen: number[] = [];
+    (window as unknown as { __everyFetch: number[] }).__everyFetch = seen;
+    const P = WebGL2RenderingContext.prototype;
+    const locate = P.getUniformLocation;
+    P.getUniformLocation = function (program, name) {
+      const l = locate.call(this, program, name);
+      if (l) names.set(l, name);
+      return l;
+    };
+    const set1i = P.uniform1i;
+    P.uniform1i = function (l, v) {
+      if (l && names.get(l) === 'u_refEveryFetch') seen.push(Number(v));
+      set1i.call(this, l, v);
+    };
+    const set1iv = P.uniform1iv;
+    P.uniform1iv = function (l: WebGLUniformLocation | null, v: Int32List, ...rest: number[]) {
+      if (l && names.get(l) === 'u_refEveryFetch') seen.push(Number(v[0]));
+      set1iv.call(this, l, v, ...rest);
+    };
+  });
   await openLab(page, 'technique=triplanar&t=2&samples=4&size=160x90');
   const r = await page.evaluate(async () => {
     const lab = window.lab;
     if (!lab) throw new Error('no lab');
-    const out: { technique: string; levels: number; noise: number; refined: string; refinedEvery: string }[] = [];
+    const seen = (window as unknown as { __everyFetch: number[] }).__everyFetch;
+    const out: { technique: string; levels: number; noise: number; refined: string; refinedEvery: string; switchSkip: number[]; switchEvery: number[] }[] = [];
     for (const technique of ['triplanar', 'biplanar', 'biplanar-adaptive', 'tiling-offset']) {
       await lab.set({ technique });
+      seen.length = 0;
       const skip = await lab.reference({});
+      const switchSkip = [...new Set(seen)];
+      seen.length = 0;
       const every = await lab.reference({ everyFetch: true });
+      const switchEvery = [...new Set(seen)];
       const differ = (a: Float32Array | undefined, b: Float32Array | undefined) => (a && b && a.length === b.length ? a.reduce((n, v, i) => n + (v === b[i] ? 0 : 1), 0) : -1);
       const levels = (x: typeof skip) => (x.noise?.refined ?? []).map((l) => `${l.pixels}@${l.n}`).join(' ');
-      out.push({ technique, levels: differ(skip.levels, every.levels), noise: differ(skip.noise?.levels, every.noise?.levels), refined: levels(skip), refinedEvery: levels(every) });
+      out.push({ technique, levels: differ(skip.levels, every.levels), noise: differ(skip.noise?.levels, every.noise?.levels), refined: levels(skip), refinedEvery: levels(every), switchSkip, switchEvery });
     }
     return out;
   });
@@ -426,6 +455,8 @@ test('a reference reads no texel for a blend term of weight 0 (two of triplanar\
     expect(t.noise, `${t.technique}: noise-estimate levels that differ`).toBe(0);
     expect(t.refined, `${t.technique}: the same pixels refined`).toBe(t.refinedEvery);
     expect(t.refined, `${t.technique}: refinement ran (the comparison covers the refined levels too)`).not.toBe('');
+    expect(t.switchSkip, `${t.technique}: every draw of the default reference set u_refEveryFetch to false`).toEqual([0]);
+    expect(t.switchEvery, `${t.technique}: every draw with everyFetch set it to true`).toEqual([1]);
   }
   await expect(page.evaluate(() => window.lab?.reference({ everyFetch: 1 as unknown as boolean }))).rejects.toThrow('everyFetch must be true or false');
   expect(consoleErrors).toEqual([]);

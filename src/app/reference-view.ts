@@ -133,8 +133,8 @@ export class ReferenceView {
     const resized = this.full.target.ensure(w, h);
     if (withHalf) (this.half.target ??= this.deps.createTarget({ float: true })).ensure(w, h);
     if (resized || restart) {
-      // u_refMasked: a program keeps its uniforms, and this may be the reference program itself
-      const plain = drawCall({ ...at, u_refMasked: false }, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
+      // u_refMasked, u_refEveryFetch: a program keeps its uniforms, and this may be the reference program itself
+      const plain = drawCall({ ...at, u_refMasked: false, u_refEveryFetch: false }, { info: this.deps.current() ?? call.info, tech: scene.tech, params });
       if (!plain) return true;
       this.key = key;
       this.at = Number(at.iTime);

@@ -380,7 +380,7 @@ export interface ReferenceOptions {
   aspect: number;
   /**
    * Blend terms of weight 0 read their texel too (default false: they read none, fetchGradWeighted in
-   * shaders/lib/sample/fetch.glsl). The same image bit for bit; for timing what the skip saves.
+   * shaders/lib/sample/fetch.glsl). The same image (bit for bit on SwiftShader; see there); for timing what the skip saves.
    */
   everyFetch?: boolean;
 }

@@ -38,13 +38,16 @@ vec4 fetchGrad(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
     return fetchEncoded(textureGrad(s, uv, dx * g_footprint.x, dy * g_footprint.y));
 }
 
-// A term of weight 0 is 0 whatever the texel is (textures hold finite values), so a ground-truth
-// reference that does not count fetches reads nothing for it: the same image bit for bit, and fewer
-// reads where a blend gives whole planes no weight (triplanar's and biplanar's on the ground and on
-// the cube's faces, two of triplanar's three planes; tiling-offset's lattice points outside its
-// smoothstep's band, through tilingFetchWeighted). Everywhere else, and wherever the instrumentation
-// counts (the fetch views, lab.fetches(), the reference of view=fetches), every term is read as the
-// technique reads it.
+// A term of weight 0 is 0 whatever the texel is (every texture read here holds finite values), so a
+// ground-truth reference that does not count fetches reads nothing for it: the same image (bit for
+// bit on SwiftShader; a GPU that fuses the blend's multiply-adds where no branch stands between them
+// may differ in the last bit of a float level), and fewer reads where a blend gives whole planes no
+// weight: triplanar's and biplanar's on the ground and the cube's faces (two of triplanar's three
+// planes), biplanar's second plane wherever the normal's median component is below 0.5773 (much of
+// the sphere and torus); through sampleTriplanar / sampleBiplanar also gradients, ray-differentials
+// and the probes, and tiling-offset's lattice points outside its smoothstep's band (tilingFetchWeighted).
+// Everywhere else, and wherever the instrumentation is compiled in (the views fetches, weights,
+// cells and index, lab.fetches(), and their references), every term is read as the technique reads it.
 vec4 fetchGradWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w) {
 #if defined(LAB_REFERENCE) && !defined(LAB_INSTRUMENT)
     if (w == 0.0 && !u_refEveryFetch) return vec4(0.0); // u_refEveryFetch: lab.reference({ everyFetch: true }), to time it

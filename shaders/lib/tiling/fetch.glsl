@@ -24,7 +24,7 @@ vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
 }
 
 // w times tilingFetch, a term of a blend: in a reference a term of weight 0 reads no texel
-// (fetchGradWeighted in ../sample/fetch.glsl; the same image bit for bit)
+// (fetchGradWeighted in ../sample/fetch.glsl: the same image)
 vec4 tilingFetchWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w) {
 #ifdef LAB_REFERENCE
     return fetchGradWeighted(s, uv, dx, dy, w);
