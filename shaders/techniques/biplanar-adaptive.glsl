@@ -12,7 +12,8 @@
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord);
-    vec3 albedo = sampleBiplanarAdaptive(iChannel0, h.pos * u_scale, h.nor,
-                                         f.dpdx * u_scale, f.dpdy * u_scale, u_k, u_zone).rgb;
+    // the sky's colour takes no albedo: it samples none (explicit gradients, so a per-pixel branch)
+    vec3 albedo = h.id == ID_SKY ? vec3(0.0) : sampleBiplanarAdaptive(iChannel0, h.pos * u_scale, h.nor,
+                                               f.dpdx * u_scale, f.dpdy * u_scale, u_k, u_zone).rgb;
     fragColor = sceneColor(h, albedo);
 }

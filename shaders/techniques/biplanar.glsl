@@ -15,7 +15,8 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord);
     vec3 p = h.pos * u_scale, dx = f.dpdx * u_scale, dy = f.dpdy * u_scale;
-    vec3 albedo = sampleBiplanar(iChannel0, p, h.nor, dx, dy, u_k).rgb;
+    // no fetch for the sky, whose colour takes no albedo (explicit gradients: a per-pixel branch is safe)
+    vec3 albedo = h.id == ID_SKY ? vec3(0.0) : sampleBiplanar(iChannel0, p, h.nor, dx, dy, u_k).rgb;
     vec3 nor = h.nor;
     if (u_normals != NORMALS_NONE && h.id != ID_SKY) nor = sampleBiplanarNormal(iChannel1, p, h.nor, dx, dy, u_k, u_normals);
     fragColor = sceneColorNormal(h, albedo, nor);

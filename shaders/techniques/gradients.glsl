@@ -15,14 +15,16 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord);
     vec3 p = h.pos * u_scale;
-    vec3 albedo;
+    vec3 albedo = vec3(0.0);
     // u_lookup is a uniform, so either branch is uniform control flow, as implicit derivatives need;
     // the ground truth (LAB_REFERENCE) is the seam-free lookup
     bool implicit = u_lookup == LOOKUP_TEXTURE;
 #ifdef LAB_REFERENCE
     implicit = false;
 #endif
+    // implicit derivatives need the whole 2x2 quad to run the lookup, the sky too; the explicit
+    // lookup samples no albedo where the sky's colour takes none
     if (implicit) albedo = sampleBiplanarTexture(iChannel0, p, h.nor, u_k).rgb;
-    else albedo = sampleBiplanar(iChannel0, p, h.nor, f.dpdx * u_scale, f.dpdy * u_scale, u_k).rgb;
+    else if (h.id != ID_SKY) albedo = sampleBiplanar(iChannel0, p, h.nor, f.dpdx * u_scale, f.dpdy * u_scale, u_k).rgb;
     fragColor = sceneColor(h, albedo);
 }

@@ -14,7 +14,8 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     SceneHit h = sceneTrace(fragCoord);
     Footprint f = sceneFootprint(h, fragCoord);
     vec3 p = h.pos * u_scale, dx = f.dpdx * u_scale, dy = f.dpdy * u_scale;
-    vec3 albedo = sampleTriplanar(iChannel0, p, h.nor, dx, dy, u_k).rgb;
+    // the sky's colour takes no albedo: it samples none (explicit gradients, so a per-pixel branch)
+    vec3 albedo = h.id == ID_SKY ? vec3(0.0) : sampleTriplanar(iChannel0, p, h.nor, dx, dy, u_k).rgb;
     vec3 nor = h.nor;
     if (u_normals != NORMALS_NONE && h.id != ID_SKY) nor = sampleTriplanarNormal(iChannel1, p, h.nor, dx, dy, u_k, u_normals);
     fragColor = sceneColorNormal(h, albedo, nor);

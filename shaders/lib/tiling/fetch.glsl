@@ -2,6 +2,8 @@
 // Source: Inigo Quilez, https://iquilezles.org/articles/texturerepetition
 //   vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy)
 //   vec4 tilingFetchWeighted(sampler2D s, vec2 uv, vec2 dx, vec2 dy, float w)   w times tilingFetch
+//   bool tilingImplicitLookups()   whether tilingFetch takes implicit derivatives (grads=implicit
+//   outside a reference): tilingSurface (surface.glsl) then samples the sky too
 //   "s" texture, "uv" the tile's transformed coordinate (it jumps at tile borders), "dx"/"dy" the
 //   screen-space derivatives of the CONTINUOUS uv, transformed like uv (a mirror flips their sign)
 // textureGrad with those derivatives selects the same mip on both sides of a tile border: no seam.
@@ -21,6 +23,14 @@ vec4 tilingFetch(sampler2D s, vec2 uv, vec2 dx, vec2 dy) {
     if (u_grads == GRADS_IMPLICIT) return fetchTex(s, uv); // deliberately wrong, to show the seams
 #endif
     return fetchGrad(s, uv, dx, dy);
+}
+
+bool tilingImplicitLookups() {
+#ifdef LAB_REFERENCE
+    return false;
+#else
+    return u_grads == GRADS_IMPLICIT;
+#endif
 }
 
 // w times tilingFetch, a term of a blend: in a reference a term of weight 0 reads no texel

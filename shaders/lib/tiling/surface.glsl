@@ -11,6 +11,11 @@
 // (declared here by a GLSL prototype, so the surface code is written once for every method):
 //   (technique file) vec4 tilingMethod(vec2 uv, vec2 dx, vec2 dy)
 //   "uv" a planar texture coordinate (one tile per unit), "dx"/"dy" its screen-space derivatives
+// and, from the method's library (tiling/fetch.glsl, or repeat.glsl for the plain repeat):
+//   (method library) bool tilingImplicitLookups()
+//   true where the method's lookups take implicit derivatives (grads=implicit): they need every
+//   pixel of a 2x2 quad to run them, so the sky samples too; otherwise the sky, whose colour takes
+//   no albedo, samples none
 // Cost: the method's fetches, twice in the blend bands of biplanar = true; ALU otherwise.
 #ifndef TILING_SURFACE
 #define TILING_SURFACE
@@ -18,8 +23,10 @@
 #include "planar.glsl"
 
 vec4 tilingMethod(vec2 uv, vec2 dx, vec2 dy);
+bool tilingImplicitLookups();
 
 vec3 tilingSurface(SceneHit h, Footprint f, float scale, bool biplanar) {
+    if (h.id == ID_SKY && !tilingImplicitLookups()) return vec3(0.0);
     vec3 p = h.pos * scale, px = f.dpdx * scale, py = f.dpdy * scale;
     TilingBlend b = tilingBlend(h.nor, biplanar);
     TilingPlane t = tilingAxisPlane(p, px, py, b.axis.x);
