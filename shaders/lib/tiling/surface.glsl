@@ -13,9 +13,9 @@
 //   "uv" a planar texture coordinate (one tile per unit), "dx"/"dy" its screen-space derivatives
 // and, from the method's library (tiling/fetch.glsl, or repeat.glsl for the plain repeat):
 //   (method library) bool tilingImplicitLookups()
-//   true where the method's lookups take implicit derivatives (grads=implicit): they need every
-//   pixel of a 2x2 quad to run them, so the sky samples too; otherwise the sky, whose colour takes
-//   no albedo, samples none
+//   true where the method's lookups take implicit derivatives (grads=implicit), which want all
+//   four pixels of a 2x2 quad running them: the sky samples too; otherwise the sky, whose colour
+//   takes no albedo, samples none
 // Cost: the method's fetches, twice in the blend bands of biplanar = true; ALU otherwise.
 #ifndef TILING_SURFACE
 #define TILING_SURFACE
