@@ -16,8 +16,8 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     Footprint f = sceneFootprint(h, fragCoord);
     vec3 p = h.pos * u_scale;
     vec3 albedo = vec3(0.0);
-    // u_lookup is a uniform, so either branch is uniform control flow, as implicit derivatives need;
-    // the ground truth (LAB_REFERENCE) is the seam-free lookup
+    // u_lookup is a uniform, so the implicit lookup's branch is uniform control flow, as implicit
+    // derivatives need; the ground truth (LAB_REFERENCE) is the seam-free lookup
     bool implicit = u_lookup == LOOKUP_TEXTURE;
 #ifdef LAB_REFERENCE
     implicit = false;
